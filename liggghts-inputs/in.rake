@@ -72,10 +72,12 @@
 #
 # Defaults and run time (one core, this machine): platform 1.0 x 0.3 mm,
 # 1500 particles (~ twice the powder of a 60 um layer at 40 % packing),
-# supply 0.5 mm long. Measured (seed defaults, gamma 8e-3, E 1e7): pour
-# 10 ms (to tpour_max; then 2.7 mm/s max speed), rake 10 ms, settle 3 ms;
-# ~115,000 steps, 60 s wall; 169 particles left, 1331 pushed off the
-# end, 37 in the raked region (see README.md). ~2-3e6 particle-steps/s.
+# supply 0.5 mm long. Measured (seed defaults, gamma 8e-3, E 1e9): pour
+# 10 ms (to tpour_max; then 0.07 m/s max speed), rake 10 ms, settle 10 ms
+# (to tsettle_max); 1.5e6 steps, 650 s wall on a shared core (340 s CPU);
+# 201 particles left, 1299 pushed off the end, 84 in the raked region
+# (coverage 0.16: cases/powder-bed-raking/README.md explains why the bed
+# is this sparse). ~2-4e6 particle-steps/s.
 # Scaling: the cost is ~ (particles) x (steps); steps ~ (xsup + platform
 # length) / vblade / dt + pour + settle. For a longer platform scale
 # npart with the platform area (and xsup / zins_hi to hold the powder);
@@ -152,23 +154,29 @@ variable rfric      index 0.05
 # the first run with an error naming jkrSurfaceEnergy.
 variable gamma      index 8.0e-3
 # Young's modulus, REDUCED for speed (item 6 of issue 3). Bulk alloy
-# 44-80 GPa; here E = 1e7 Pa for particles and walls. Why it is allowed:
+# 44-80 GPa; here E = 1e9 Pa for particles and walls (dt ~ E^(-1/2): the
+# bulk value would take 7-9x the steps). Why it is allowed:
 #   - model jkr's pull-off force 3 pi gamma R* does not depend on E
 #     (tested by tests/liggghts/jkr_*pulloff.sh with E / 100), so the
 #     strength of the adhesion is the physical one;
 #   - the overlaps stay small: the JKR equilibrium overlap at zero load is
 #     delta_0 = a_0^2/(3R*) with a_0^3 = 6 pi gamma R*^2/E*; for two
-#     smallest particles (R* = 4.1 um) at E = 1e7, E* = 5.6e6 Pa:
-#     a_0 = 0.55 um, delta_0 = 0.025 um, 0.3 % of their radius; the
-#     0.15 m/s blade impact adds ~0.2 um (2 %);
-#   - what does change with E is the work of separation (~ E^(-2/3)),
-#     i.e. how easily a contact that has formed breaks: the check asked
-#     for by item 6, the angle of repose at two values of E within 1 deg,
-#     belongs to cases/angle-of-repose; until it exists the reduction is
-#     an assumption, stated here. Run with -var E 5e7 to compare the bed
-#     (run time x sqrt(5) = 2.2).
+#     smallest particles (R* = 4.1 um) at E = 1e9, E* = 5.6e8 Pa:
+#     a_0 = 0.16 um, delta_0 = 0.002 um, 0.03 % of their radius; a 0.15 m/s
+#     impact of the smallest particle on the blade, 0.03 um (0.4 %);
+#   - what does change with E is the work of separation (~ E^(-2/3)): at
+#     E = 1e7 and 1e8 poured powder builds a column instead of a cone
+#     (cases/angle-of-repose/README.md), at 1e9 a cone. The raked bed of
+#     this deck (seed defaults, gamma 8e-3, one run each; coverage and
+#     packing fraction of the raked region by surface-bridge bed-metrics):
+#     E 1e7: 0.063, 0.018; E 1e9: 0.157, 0.049; E 1e10: 0.148, 0.043
+#     (1e10 with "hard_particles yes", 880 s against 650 s). Between 1e9
+#     and 1e10 the bed no longer changes beyond the seed-to-seed spread
+#     (cases/powder-bed-raking/README.md), 1e7 halves it: 1e9 is the
+#     smallest E that gives the bed of the stiffer powder. The angle of
+#     repose at two values of E (item 6) is still owed.
 #   E outside 5e6..1e9 Pa needs soft_particles/hard_particles (README).
-variable E          index 1.0e7
+variable E          index 1.0e9
 
 # contact model: normal jkr with no cohesion model (this deck's physics),
 # or, for the speed benchmark benchmarks/rake-jkr-vs-stock only,
@@ -180,7 +188,7 @@ variable E          index 1.0e7
 # hertz + sjkr between two median spheres (R* = d50/4) equals model jkr's
 # pull-off 3 pi gamma R*: F(delta) = 2 pi k R* delta - (4/3) E* R*^(1/2)
 # delta^(3/2) peaks at (2 pi k)^3 R*^2 / (12 E*^2), hence
-# k = (9 gamma E*^2 / (2 pi^2 R*))^(1/3) (2.4e5 J/m^3 at gamma 8e-3, E 1e7).
+# k = (9 gamma E*^2 / (2 pi^2 R*))^(1/3) (5.2e6 J/m^3 at gamma 8e-3, E 1e9).
 variable normal     index jkr
 variable cohesion   index off
 
@@ -199,9 +207,9 @@ variable gsd        index 1.35
 # integration: dt = dtfrac x the Rayleigh time of the smallest class
 # (computed below). 0.2 is the usual upper bound for Hertz DEM; the
 # JKR contact is Hertz-stiff in compression and softer in tension, so the
-# same bound holds. Defaults: T_R = 1.00e-6 s, dt = 2.0e-7 s, and the
-# Hertz contact of the smallest particle with the blade at 0.15 m/s
-# lasts ~3.6e-6 s = 18 steps. dt on the command line overrides.
+# same bound holds. Defaults (E 1e9): T_R = 1.00e-7 s, dt = 2.0e-8 s, and
+# the Hertz contact of the smallest particle with the blade at 0.15 m/s
+# lasts ~5.7e-7 s = 29 steps. dt on the command line overrides.
 variable dtfrac     index 0.2
 variable skin       index 10.0e-6      # neighbour skin [m] (~0.3 d50)
 

@@ -29,6 +29,12 @@ add_test(NAME case.powder_layer
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cases/powder_layer.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(case.powder_layer PROPERTIES LABELS "case;liggghts;openfoam" TIMEOUT 600)
 
+# The raking case in its quick setting: LIGGGHTS per seed, ParaView files of
+# the beds, bed metrics with mean and spread.
+add_test(NAME case.powder_bed_raking
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cases/powder_bed_raking.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(case.powder_bed_raking PROPERTIES LABELS "case;liggghts" TIMEOUT 600)
+
 # Verification cases of the melt solver: known answers, asserted.
 function(add_verification_case name)
     add_test(NAME verification.${name}

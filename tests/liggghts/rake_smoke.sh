@@ -15,8 +15,9 @@
 #      keep spinning about the vertical (seen: one particle circling its
 #      neighbour at ~17 mm/s for 30 ms without decay);
 #   3. none below the platform beyond a small overlap: min(z - r) >=
-#      zplat - 1 um. The JKR overlaps at E = 1e7 Pa are ~0.05 um at rest and
-#      ~0.2 um at the blade impact; 1 um is 6 % of the smallest radius
+#      zplat - 1 um. The JKR overlaps at this test's E = 1e7 Pa are
+#      ~0.05 um at rest and ~0.2 um at the blade impact (less at the
+#      deck's 1e9); 1 um is 6 % of the smallest radius
 #      (8.1 um), so a particle through the floor fails it by far;
 #   4. scraped: in the raked region (platform start .. blade back face at
 #      its stop) no particle top above the blade bottom edge + one largest
@@ -37,9 +38,12 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 
+# E 1e7 instead of the deck's 1e9: 10x fewer steps (dt ~ E^(-1/2)), so the
+# test stays below a minute; the checks are of the raking's mechanics, not
+# of the bed's figures (cases/powder-bed-raking measures those)
 zplat=0.0 gap=60.0e-6 xplat_hi=0.4e-3
 if ! stdbuf -o0 "$PBF_LIGGGHTS" -in "$root/liggghts-inputs/in.rake" -log none \
-    -var outdir out -var meshtool "$root/liggghts-inputs/meshes/make_meshes.py" \
+    -var outdir out -var meshtool "$root/liggghts-inputs/meshes/make_meshes.py" -var E 1.0e7 \
     -var npart 300 -var xsup 0.2e-3 -var xplat_hi "$xplat_hi" -var zhi 0.45e-3 \
     -var zins_hi 0.35e-3 -var tpour_min 3.0e-3 -var tpour_max 5.0e-3 \
     -var tsettle_max 5.0e-3 -var zplat "$zplat" -var gap "$gap" >rake.log 2>&1
