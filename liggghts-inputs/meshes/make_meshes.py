@@ -62,11 +62,17 @@ def ncell(length, cell):
     return max(1, int(math.ceil(length / cell - 1e-9)))
 
 
-def normal(t):
+def cross(t):
+    """(b - a) x (c - a) of the triangle t = (a, b, c): twice its area
+    times its unit normal."""
     a, b, c = t
     u = [b[k] - a[k] for k in range(3)]
     v = [c[k] - a[k] for k in range(3)]
-    n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+    return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+
+
+def normal(t):
+    n = cross(t)
     s = math.sqrt(sum(x * x for x in n)) or 1.0
     return [x / s for x in n]
 
@@ -140,9 +146,12 @@ def read_stl(path):
     for k, w in enumerate(words):
         if w == "vertex":
             try:
-                vertices.append(tuple(float(x) for x in words[k + 1:k + 4]))
+                vertex = tuple(float(x) for x in words[k + 1:k + 4])
             except ValueError:
+                vertex = ()
+            if len(vertex) != 3:
                 raise NotASurface("vertex %d is not three numbers" % (len(vertices) + 1))
+            vertices.append(vertex)
     if len(vertices) % 3:
         raise NotASurface("it has %d vertices, not a multiple of 3" % len(vertices))
     return [tuple(vertices[k:k + 3]) for k in range(0, len(vertices), 3)]
@@ -160,13 +169,11 @@ def check_floor(path, xlo, xhi, ylo, yhi, zmin, zmax):
     lo = [min(coords[k::3]) for k in range(3)]
     hi = [max(coords[k::3]) for k in range(3)]
     projected = 0.0
-    for n, (a, b, c) in enumerate(tris):
-        u = [b[k] - a[k] for k in range(3)]
-        v = [c[k] - a[k] for k in range(3)]
-        cross = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
-        if math.sqrt(sum(x * x for x in cross)) == 0.0:
+    for n, t in enumerate(tris):
+        twice_area = cross(t)
+        if not any(twice_area):
             raise NotASurface("triangle %d is degenerate (zero area)" % (n + 1))
-        projected += 0.5 * abs(cross[2])
+        projected += 0.5 * abs(twice_area[2])
     extent = "x %.6g..%.6g, y %.6g..%.6g, z %.6g..%.6g m" % (lo[0], hi[0], lo[1], hi[1], lo[2], hi[2])
     if lo[0] > xlo + tol or hi[0] < xhi - tol or lo[1] > ylo + tol or hi[1] < yhi - tol:
         raise NotASurface("it spans %s and does not cover the platform x %.6g..%.6g, y %.6g..%.6g m"
