@@ -25,9 +25,10 @@
 #      zplat for x < 0, else the platform floor: zplat or FLOOR.stl). A
 #      sphere that does not penetrate a surface has its centre at least r
 #      above the surface point straight below it, whatever the slope. The
-#      JKR overlaps at E = 1e7 Pa are ~0.05 um at rest and ~0.2 um at the
-#      blade impact; 1 um is 6 % of the smallest radius (8.1 um), so a
-#      particle through the floor fails it by far;
+#      JKR overlaps at this test's E = 1e7 Pa are ~0.05 um at rest and
+#      ~0.2 um at the blade impact (less at the deck's 1e9); 1 um is 6 % of
+#      the smallest radius (8.1 um), so a particle through the floor fails
+#      it by far;
 #   4. scraped: in the raked region (platform start .. blade back face at
 #      its stop) no particle top above the blade bottom edge + one largest
 #      diameter: z + r <= zplat + gap + dmax + 1 um (a particle can only
@@ -48,11 +49,14 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 
+# E 1e7 instead of the deck's 1e9: 10x fewer steps (dt ~ E^(-1/2)), so the
+# test stays below a minute; the checks are of the raking's mechanics, not
+# of the bed's figures (cases/powder-bed-raking measures those)
 zplat=${4:-0.0} gap=60.0e-6 xplat_hi=0.4e-3
 # The supply is poured in 5..350 um above zplat, in a box 450 um high.
 above() { python3 -c "print($zplat + $1)"; }
 if ! stdbuf -o0 "$PBF_LIGGGHTS" -in "$root/liggghts-inputs/in.rake" -log none \
-    -var outdir out -var meshtool "$root/liggghts-inputs/meshes/make_meshes.py" \
+    -var outdir out -var meshtool "$root/liggghts-inputs/meshes/make_meshes.py" -var E 1.0e7 \
     -var npart 300 -var xsup 0.2e-3 -var xplat_hi "$xplat_hi" -var zhi "$(above 0.45e-3)" \
     -var zins_lo "$(above 5e-6)" -var zins_hi "$(above 0.35e-3)" -var tpour_min 3.0e-3 -var tpour_max 5.0e-3 \
     -var tsettle_max 5.0e-3 -var zplat "$zplat" -var gap "$gap" ${floor_stl:+-var floor "$floor_stl"} \
