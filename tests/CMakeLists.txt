@@ -35,6 +35,10 @@ add_test(NAME bridge.sample_after_melt
 set_tests_properties(bridge.voxelise_volume_integral bridge.sample_known_surface bridge.sample_bad_input
     bridge.sample_after_melt PROPERTIES LABELS openfoam TIMEOUT 300)
 set_tests_properties(bridge.voxelise_bad_input PROPERTIES LABELS bridge TIMEOUT 120)
+# All the surface physics on one rank and decomposed on two: same melt pools.
+add_test(NAME solver.decomposed_melt
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/decomposed_melt.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:surface-bridge>)
+set_tests_properties(solver.decomposed_melt PROPERTIES LABELS "openfoam;verification" TIMEOUT 600)
 
 # The shipped example, end to end with LIGGGHTS, the bridge and OpenFOAM.
 add_test(NAME case.powder_layer

@@ -5,7 +5,14 @@
 // balances them; the tangential (Marangoni) one as a cell force.
 surfaceForce.correct();
 
-const volScalarField darcy(alpha1*melting.darcyCoefficient(liquidFraction));
+// The metal fraction clipped at 0: MULES leaves round-off undershoots
+// (-1e-6) in the gas, where the cold (solid) coefficient is largest, and a
+// negative drag there made the momentum matrix's diagonal negative (seen:
+// the smoother diverged to 1e297 and stopped on a floating-point trap).
+const volScalarField darcy
+(
+    max(alpha1, dimensionedScalar(dimless, Zero))*melting.darcyCoefficient(liquidFraction)
+);
 
 fvVectorMatrix UEqn
 (

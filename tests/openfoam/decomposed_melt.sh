@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# A powder layer melted with all the physics of cases/single-layer-melt
+# (its constant/ and system/: capillary and Marangoni forces, recoil,
+# evaporation, radiation and convection, binary output) on one rank and
+# decomposed on two (decomposePar, mpirun -np 2, reconstructPar), as the
+# study runs its layers (issue 5, item 5). The two must give the same
+# melt-pool figures within 1 %: the ranks solve the same equations, and
+# what differs is the order of sums and the preconditioner's blocks, a
+# round-off difference (converged to the solvers' 1e-9 tolerances) that a
+# decomposition bug (a processor face left out of a smoothing pass, a
+# curvature or a reduction) would turn into a different pool.
+#
+# Reduced from the specification's settings so that it runs in CI: 40
+# particles on a 0.4 x 0.2 mm plate (y periodic), 20 um cells, two
+# bidirectional 0.2 mm tracks at 120 W (the quick study's power for this
+# plate), 0.6 m/s, cooled to 1.2 ms. The two ranks are x slabs cut at
+# x = 0.2 mm, the middle of both tracks, so each pool crosses the
+# processor boundary. About a minute on one core.
+# Checks, per track: length, width, depth and peak temperature of the
+# melt pool (meltPoolDimensions), number of solidification events and
+# mean G, R and cooling rate (solidificationConditions) within 1 %; the
+# energy balance closes within 2 % and the metal mass within 1e-6 on both.
+set -euo pipefail
+root=$1 bridge=$2
+source "$root/etc/bashrc"
+set +u
+work=$(mktemp -d)
+trap '[ -n "${PBF_KEEP-}" ] && echo "kept $work" || rm -rf "$work"' EXIT
+cd "$work"
+settings="$root/cases/single-layer-melt"
+
+python3 "$root/tests/tools/make_sphere_pack.py" --out pack.dump --count 40 \
+    --box 20e-6 380e-6 0 200e-6 10e-6 40e-6 --periodic-y --seed 11 > /dev/null
+"$bridge" voxelise --dump pack.dump --out serial --bounds 0 400e-6 0 200e-6 -200e-6 100e-6 \
+    --cell-size 2e-5 --floor-height 0 --periodic y --temperature 298 > log.voxelise
+cp -r "$settings/constant" "$settings/system" serial/
+cp "$settings/0.orig/U" "$settings/0.orig/p_rgh" serial/0/
+foamDictionary -entry boundaryField/zMin -set "{ type fixedValue; value uniform 298; }" serial/0/T > /dev/null
+"$root/openfoam-solver/tools/makeScanPath" --start 100e-6 50e-6 0 --length 200e-6 --hatch 100e-6 \
+    --tracks 2 --power 120 --speed 0.6 --turnaround 1e-4 --out serial/constant/scanPath > /dev/null
+foamDictionary serial/system/controlDict -entry endTime -set 1.2e-3 > /dev/null
+foamDictionary serial/system/controlDict -entry writeInterval -set 4e-4 > /dev/null
+cat > serial/system/decomposeParDict << 'EOF'
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains 2;
+method          simple;
+coeffs          { n (2 1 1); }
+EOF
+(cd serial && blockMesh > log.blockMesh 2>&1) || { tail -n 20 serial/log.blockMesh; exit 1; }
+cp -r serial decomposed
+
+(cd serial && meltPoolFoam > log.meltPoolFoam 2>&1) || { tail -n 30 serial/log.meltPoolFoam; exit 1; }
+(cd decomposed && decomposePar > log.decomposePar 2>&1 \
+    && mpirun -np 2 meltPoolFoam -parallel > log.meltPoolFoam 2>&1 \
+    && reconstructPar -latestTime > log.reconstructPar 2>&1) \
+    || { tail -n 30 decomposed/log.*; exit 1; }
+grep -q "^nProcs : 2" decomposed/log.meltPoolFoam || { echo "decomposed run was not on 2 ranks"; exit 1; }
+
+python3 - << 'PY'
+import csv, sys
+status = 0
+def rows(case, fo, name):
+    with open("%s/postProcessing/%s/0/%s" % (case, fo, name)) as f:
+        return list(csv.DictReader(f))
+def check(ok, what):
+    global status
+    print("%-4s %s" % ("ok" if ok else "FAIL", what))
+    status |= not ok
+for fo, columns in (("meltPoolDimensions", ("length_m", "width_m", "depth_m", "peakTemperature_K")),
+                    ("solidificationConditions", ("events", "G_mean", "R_mean", "coolingRate_mean"))):
+    one, two = rows("serial", fo, "tracks.csv"), rows("decomposed", fo, "tracks.csv")
+    check(len(one) == len(two) == 2, "%s: %d and %d tracks (2 expected)" % (fo, len(one), len(two)))
+    for a, b in zip(one, two):
+        for c in columns:
+            x, y = float(a[c]), float(b[c])
+            check(x > 0 and abs(y / x - 1) <= 0.01,
+                  "track %s %-18s 1 rank %.6g  2 ranks %.6g  (%+.2e)" % (a["track"], c, x, y, y / x - 1 if x else float("nan")))
+for case in ("serial", "decomposed"):
+    last = rows(case, "energyBalance", "energyBalance.csv")[-1]
+    check(abs(float(last["relativeImbalance"])) < 0.02, "%s: energy imbalance %s of the absorbed energy" % (case, last["relativeImbalance"]))
+    check(abs(float(last["relativeMetalMassChange"])) < 1e-6, "%s: metal mass change %s" % (case, last["relativeMetalMassChange"]))
+print("decomposed_melt: all checks passed" if status == 0 else "decomposed_melt: FAILED")
+sys.exit(status)
+PY
