@@ -278,6 +278,9 @@ log ${outdir}/log.liggghts
 print "in.rake: gamma = ${gamma} J/m^2, E = ${E} Pa, dt = ${dt} s (${dtfrac} T_R, T_R = ${tR} s)"
 print "in.rake: contact model ${normal}, cohesion ${cohesion} (sjkr_k = ${sjkr_k} J/m^3, used by sjkr only)"
 print "in.rake: box x ${xlo} .. ${xplat_hi}, blade front ${xblade0} -> ${xstop} m in ${tmove} s (${nmove} steps), blade bottom z = ${zblade} m"
+# the window in which the bed is measured (surface-bridge bed-metrics):
+# the raked region (below) over the full width, nominal floor, blade bottom
+print "in.rake: bed window x ${xplat_lo} ${xraked} y ${ylo} ${yhi} floor ${zplat} blade ${zblade}"
 
 # The supply block must hold the largest particles (insert/pack's all_in
 # yes needs the largest class inside it, or it fails with "Unable to
