@@ -3,8 +3,12 @@
 #   1. uninterrupted, in a fresh copy of cases/quick-study: both layers
 #      complete and the loop conserves metal (check_study.py says how);
 #   2. in a second copy, killed (SIGKILL to the whole process group) while
-#      layer 1's melt is running, then run again: it continues at that
-#      stage and ends with layers.csv and tracks.csv identical to run 1's;
+#      layer 1's melt is running, after its first write, then run again: it
+#      continues that melt from the written time (the solver restarts from
+#      it, the function objects with their track records) and ends with
+#      the layers.csv and tracks.csv of run 1 (compare_results.py: the
+#      same to the melt's round-off sensitivity, 1 %; the first track,
+#      finished before the kill, digit for digit);
 #   3. a solver failure in layer 2: a copy of run 1 without layer 2's melt,
 #      whose CFD template now stops the solver (maxTemperature below the
 #      melting point): the study stops naming layer 2's cfd stage, keeps
@@ -33,28 +37,46 @@ echo "uninterrupted run: ${SECONDS} s"
 tail -n 12 "$work/once.log"
 /usr/bin/python3 "$root/tests/study/check_study.py" "$work/once" 2
 
-# Run 2: kill as soon as layer 1's solver has started, then resume.
+# Run 2: kill once layer 1's solver has written its first time and gone
+# on, then resume.
 setsid "$work/resumed/Allrun" > "$work/resumed.log" 2>&1 &
 leader=$!
-until [ -f "$work/resumed/layer-01/cfd.tmp/log.meltPoolFoam" ]; do
-    kill -0 "$leader" 2>/dev/null || { echo "run 2 ended before its melt started"; tail -n 30 "$work/resumed.log"; exit 1; }
+melt="$work/resumed/layer-01/cfd.tmp"
+# the first write time, named as OpenFOAM names it (timeFormat general)
+first_write=$(awk '/^ *writeInterval/ { sub(";", "", $2); printf "%g", $2; exit }' "$root/cases/quick-study/system/studyDict")
+until [ -d "$melt/$first_write" ] && grep -q "^Time = " <(sed -n "/^Time = $first_write\$/,\$p" "$melt/log.meltPoolFoam" | sed 1d); do
+    kill -0 "$leader" 2>/dev/null || { echo "run 2 ended before its melt wrote $first_write"; tail -n 30 "$work/resumed.log"; exit 1; }
     sleep 0.5
 done
-sleep 3
 kill -KILL -- "-$leader"
 wait "$leader" 2>/dev/null || true
 echo "killed run 2 during layer 1's melt; layer-01 then held: $(ls "$work/resumed/layer-01" | tr "\n" " ")"
 [ ! -e "$work/resumed/layer-01/cfd" ] || { echo "the killed melt left a finished-looking cfd/"; exit 1; }
 "$work/resumed/Allrun" > "$work/resumed-2.log" 2>&1 || { tail -n 40 "$work/resumed-2.log"; exit 1; }
 grep -q "layer 1/2  floor" "$work/resumed-2.log" && { echo "the resumed run redid finished stages"; exit 1; }
-for result in layers.csv tracks.csv; do
-    if ! cmp "$work/once/results/$result" "$work/resumed/results/$result"; then
-        echo "resumed $result differs from the uninterrupted run's:"
-        diff "$work/once/results/$result" "$work/resumed/results/$result" || true
-        exit 1
-    fi
-done
-echo "resumed run: layers.csv and tracks.csv identical to the uninterrupted run's"
+resumed_from=$(awk '/^Time = /{print $3; exit}' "$work/resumed/layer-01/cfd/log.meltPoolFoam")
+[ -f "$work/resumed/layer-01/cfd/log.meltPoolFoam.1" ] && awk -v t="$resumed_from" -v w="$first_write" 'BEGIN{exit !(t > w)}' \
+    || { echo "layer 1's melt did not continue from its written time (first step to $resumed_from s)"; exit 1; }
+echo "resumed run: layer 1's melt continued from t = $first_write s"
+/usr/bin/python3 "$root/tests/study/compare_results.py" "$work/once/results" "$work/resumed/results"
+# Layer 1's first track was melted and solidified before the restart: its
+# figures come from the function objects' kept records, digit for digit.
+[ "$(sed -n 2p "$work/once/results/tracks.csv")" = "$(sed -n 2p "$work/resumed/results/tracks.csv")" ] \
+    || { echo "layer 1 track 1 differs after the restart: its records were not carried on"; exit 1; }
+echo "layer 1 track 1 (finished before the restart): identical"
+# The energy balance carried on too: the laser energy absorbed over the
+# whole melt, not only since the restart.
+/usr/bin/python3 - "$work/once/layer-01/cfd" "$work/resumed/layer-01/cfd" << 'PY'
+import csv, glob, os, sys
+def absorbed(case):
+    files = sorted(glob.glob(os.path.join(case, "postProcessing", "energyBalance", "*", "energyBalance.csv")),
+                   key=lambda f: float(os.path.basename(os.path.dirname(f))))
+    with open(files[-1]) as f:
+        return float(list(csv.DictReader(f))[-1]["absorbedEnergy_J"])
+once, resumed = absorbed(sys.argv[1]), absorbed(sys.argv[2])
+print("layer 1 absorbed laser energy: uninterrupted %.10g J, resumed %.10g J" % (once, resumed))
+sys.exit(0 if abs(resumed / once - 1) < 1e-9 else 1)
+PY
 
 # Run 3: a solver failure in layer 2, then the retry.
 cp -r "$work/once" "$work/fault"

@@ -10,9 +10,11 @@ import os
 import shutil
 
 from .geometry import number
-from .staging import StageError, run
+from .staging import StageError, remove, run
 
 STAGES = ("floor", "dem", "bed", "cfd", "sample")
+RESUMABLE = ("cfd",)   # a melt killed after a write continues from that time
+PREPARED = "prepared"  # in cfd.tmp once the case is set up: its end time
 
 
 def bridge():
@@ -152,6 +154,22 @@ class Layer:
 
     # -------------------------------------------------------------- cfd
     def cfd(self, tmp):
+        """Voxelise the bed onto the solid below and melt it. A killed melt
+        continues from its last complete write (the solver restarts from
+        it, the function objects with their per-track records; the result
+        agrees with an uninterrupted melt to the solvers' round-off)."""
+        prepared = os.path.join(tmp, PREPARED)
+        if not os.path.exists(prepared):
+            remove(tmp)
+            end_time = self.prepare_cfd(tmp)
+            with open(prepared, "w") as file:
+                file.write("%r\n" % end_time)
+        with open(prepared) as file:
+            end_time = float(file.read())
+        self.melt(tmp, end_time)
+
+    def prepare_cfd(self, tmp):
+        """The case of this layer's melt in tmp, decomposed if ranks > 1; returns its end time."""
         s, g = self.study, self.geometry
         laser, melt = s["laser"], s["melt"]
         log = self.log("cfd")
@@ -206,8 +224,6 @@ class Layer:
         os.remove(self.path("log.foamDictionary"))
 
         run(["blockMesh", "-case", tmp], os.path.join(tmp, "log.blockMesh"))
-        solver = ["meltPoolFoam", "-case", tmp]
-        run_solver = solver
         ranks = s["ranks"]
         if ranks > 1:
             # Debian's OpenFOAM has no scotch; slabs across x cut the fewest faces.
@@ -216,8 +232,17 @@ class Layer:
                            "numberOfSubdomains %d;\n"
                            "method simple;\ncoeffs { n (%d 1 1); }\n" % (ranks, ranks))
             run(["decomposePar", "-case", tmp], os.path.join(tmp, "log.decomposePar"))
-            run_solver = ["mpirun", "-np", str(ranks)] + solver + ["-parallel"]
-        run(run_solver, os.path.join(tmp, "log.meltPoolFoam"))
+        return end_time
+
+    def melt(self, tmp, end_time):
+        ranks = self.study["ranks"]
+        log = os.path.join(tmp, "log.meltPoolFoam")
+        restart = discard_incomplete_writes(tmp, log)
+        if restart > 0:
+            earlier = len(glob.glob(log + ".*")) + 1
+            os.rename(log, "%s.%d" % (log, earlier))
+        solver = ["meltPoolFoam", "-case", tmp]
+        run(solver if ranks == 1 else ["mpirun", "-np", str(ranks)] + solver + ["-parallel"], log)
         if ranks > 1:
             run(["reconstructPar", "-case", tmp], os.path.join(tmp, "log.reconstructPar"))
             for processor in glob.glob(os.path.join(tmp, "processor*")):
@@ -249,6 +274,46 @@ class Layer:
 
     def surface(self):
         return read_key_values(self.path("sample", "summary"))
+
+
+def time_directories(case):
+    """(time, path) of the time directories of a case, in time order."""
+    times = []
+    for entry in os.listdir(case):
+        try:
+            times.append((float(entry), os.path.join(case, entry)))
+        except ValueError:
+            pass
+    return sorted(times)
+
+
+def discard_incomplete_writes(case, log):
+    """The time a killed solver run can restart from; later writes are removed.
+
+    A time directory is complete once the solver has started the step after
+    it (a log shows a later "Time = "): that step begins with global
+    reductions, so every rank has finished writing; or once the solver has
+    ended. The function objects' output from runs that started later than
+    that time is removed too."""
+    started, ended = [0.0], False
+    for name in glob.glob(log + "*"):
+        with open(name, errors="replace") as file:
+            for line in file:
+                if line.startswith("Time = ") and len(line.split()) == 3:
+                    started.append(float(line.split()[2]))
+                ended = ended or (name == log and line.strip() == "End")
+    processors = sorted(glob.glob(os.path.join(case, "processor*")))
+    written = time_directories(processors[0] if processors else case)
+    restart = max([t for t, _ in written if ended or t < max(started)] + [0.0])
+    for directory in [case] + processors:
+        for t, path in time_directories(directory):
+            if t > restart:
+                remove(path)
+    for function in glob.glob(os.path.join(case, "postProcessing", "*")):
+        for t, path in time_directories(function):
+            if t > restart:
+                remove(path)
+    return restart
 
 
 def latest_time(case):

@@ -21,7 +21,10 @@ TRACK_COLUMNS = [
 
 
 def _csv_rows(pattern):
-    files = sorted(glob.glob(pattern))
+    """The rows of the file of the function object's latest run (a resumed
+    melt's function objects start a directory at their restart time, with
+    the records until then)."""
+    files = sorted(glob.glob(pattern), key=lambda f: float(os.path.basename(os.path.dirname(f))))
     if not files:
         return []
     with open(files[-1]) as file:

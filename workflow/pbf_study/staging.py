@@ -2,10 +2,14 @@
 
 A stage's output (a file or a directory) exists only once the stage has
 finished, so a study killed at any moment resumes at the first stage whose
-output is missing; the temporary path of an unfinished stage is removed
+output is missing. The temporary path of an unfinished stage is removed
 and the stage runs again from its start, which gives the same result as an
-uninterrupted run. Each finished stage's wall time is kept beside its
-output (<layer>/wall-times) for the estimates of the time left.
+uninterrupted run; except in a resumable stage (the melt, which can take
+hours), whose temporary directory is kept after a kill, so that its build
+continues in it (the solver from its last written time); after a failure
+it is kept for inspection (marked FAILED) and the retry starts afresh.
+Each finished stage's wall time is kept beside its output
+(<layer>/wall-times) for the estimates of the time left.
 """
 import os
 import shutil
@@ -39,23 +43,37 @@ def run(command, log, cwd=None):
         raise StageError("%s exited with %d (log: %s):\n%s" % (os.path.basename(command[0]), code, log, tail))
 
 
-class Stage:
-    """One step of one layer: name, its output path, and the function that writes it."""
+FAILED = "FAILED"   # in a resumable stage's temporary directory: start afresh
 
-    def __init__(self, layer, name, output, build):
+
+class Stage:
+    """One step of one layer: name, its output path, and the function that writes it.
+
+    A resumable stage's build is given its temporary directory as the
+    interrupted run left it (or none), and continues what it finds there."""
+
+    def __init__(self, layer, name, output, build, resumable=False):
         self.layer = layer
         self.name = name
         self.output = output
         self.build = build
+        self.resumable = resumable
 
     def done(self):
         return os.path.lexists(self.output)
 
     def execute(self):
         temporary = self.output + ".tmp"
-        remove(temporary)
+        if not self.resumable or os.path.exists(os.path.join(temporary, FAILED)):
+            remove(temporary)
         start = time.monotonic()
-        self.build(temporary)
+        try:
+            self.build(temporary)
+        except BaseException as error:
+            if self.resumable and os.path.isdir(temporary) and not isinstance(error, KeyboardInterrupt):
+                with open(os.path.join(temporary, FAILED), "w") as marker:
+                    marker.write("%s\n" % error)
+            raise
         os.rename(temporary, self.output)
         seconds = time.monotonic() - start
         with open(os.path.join(os.path.dirname(self.output), "wall-times"), "a") as times:

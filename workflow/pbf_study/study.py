@@ -5,7 +5,7 @@ import sys
 import time
 
 from .geometry import Geometry
-from .layer import STAGES, Layer
+from .layer import RESUMABLE, STAGES, Layer
 from .results import summary, write_results
 from .staging import Stage, StageError, clock, recorded_times
 from .study_dict import StudyDictError, read_study_dict
@@ -53,7 +53,8 @@ def run_study(directory, out=sys.stdout):
         previous = Layer(study, geometry, k, layer_directory, previous)
         layers.append(previous)
     outputs = {"floor": "floor.stl"}
-    stages = [Stage(layer, name, layer.path(outputs.get(name, name)), getattr(layer, name))
+    stages = [Stage(layer, name, layer.path(outputs.get(name, name)), getattr(layer, name),
+                    resumable=(name in RESUMABLE))
               for layer in layers for name in STAGES]
 
     started = time.monotonic()

@@ -108,9 +108,14 @@ bool Foam::functionObjects::energyBalance::execute()
 
     if (!started_)
     {
-        // The fields before the first step.
-        initialEnthalpy_ = enthalpy(alpha.oldTime(), T.oldTime(), f.oldTime());
-        initialMetalMass_ = metalMass(alpha.oldTime());
+        // The fields before the first step, or, in a run restarted from a
+        // written time, the totals kept in that time's state.
+        const bool restarted = getProperty("initialEnthalpy", initialEnthalpy_);
+        if (!restarted)
+        {
+            initialEnthalpy_ = enthalpy(alpha.oldTime(), T.oldTime(), f.oldTime());
+            initialMetalMass_ = metalMass(alpha.oldTime());
+        }
         started_ = true;
 
         string lossColumns;
@@ -125,6 +130,16 @@ bool Foam::functionObjects::energyBalance::execute()
         }
         lossPowers_.setSize(lossNames_.size(), Zero);
         lossEnergies_.setSize(lossNames_.size(), Zero);
+        if (restarted)
+        {
+            initialMetalMass_ = getProperty<scalar>("initialMetalMass");
+            absorbedEnergy_ = getProperty<scalar>("absorbedEnergy");
+            boundaryEnergy_ = getProperty<scalar>("boundaryEnergy");
+            forAll(lossNames_, i)
+            {
+                lossEnergies_[i] = getProperty<scalar>(lossNames_[i] + "LossEnergy");
+            }
+        }
 
         csv_ = openCsv
         (
@@ -170,6 +185,19 @@ bool Foam::functionObjects::energyBalance::execute()
     lossEnergies_ += lossPowers_*dt;
     enthalpy_ = enthalpy(alpha, T, f);
     metalMass_ = metalMass(alpha);
+
+    // Written with the fields (uniform/functionObjects), for a restart.
+    if (time_.writeTime())
+    {
+        setProperty("initialEnthalpy", initialEnthalpy_);
+        setProperty("initialMetalMass", initialMetalMass_);
+        setProperty("absorbedEnergy", absorbedEnergy_);
+        setProperty("boundaryEnergy", boundaryEnergy_);
+        forAll(lossNames_, i)
+        {
+            setProperty(lossNames_[i] + "LossEnergy", lossEnergies_[i]);
+        }
+    }
     return true;
 }
 

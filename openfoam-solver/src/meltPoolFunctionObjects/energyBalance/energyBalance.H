@@ -23,7 +23,10 @@ Description
     <name>Loss_W and the energy <name>LossEnergy_J lost so far. The relative
     imbalance is the
     imbalance over the absorbed energy (or over the enthalpy change when no
-    laser shines). Metal mass: rho_m times the integral of alpha.
+    laser shines). Metal mass: rho_m times the integral of alpha. The
+    initial enthalpy and mass and the energies so far are kept with each
+    written time (uniform/functionObjects), so that a run restarted from
+    it balances from the start of the first run.
 
         energyBalance
         {

@@ -33,6 +33,20 @@ Foam::functionObjects::meltPoolDimensions::meltPoolDimensions
     )
 {
     read(dict);
+    // Restarted from a written time: the tracks measured until then.
+    forAll(tracks_, i)
+    {
+        trackRecord& r = tracks_[i];
+        const word key(trackKey(i));
+        if (getProperty(key + "StartTime", r.startTime))
+        {
+            r.endTime = getProperty<scalar>(key + "EndTime");
+            r.length = getProperty<scalar>(key + "Length");
+            r.width = getProperty<scalar>(key + "Width");
+            r.depth = getProperty<scalar>(key + "Depth");
+            r.peakTemperature = getProperty<scalar>(key + "PeakTemperature");
+        }
+    }
 }
 
 
@@ -145,6 +159,20 @@ bool Foam::functionObjects::meltPoolDimensions::execute()
 
 bool Foam::functionObjects::meltPoolDimensions::write()
 {
+    forAll(tracks_, i)
+    {
+        const trackRecord& r = tracks_[i];
+        const word key(trackKey(i));
+        if (r.startTime >= 0)
+        {
+            setProperty(key + "StartTime", r.startTime);
+            setProperty(key + "EndTime", r.endTime);
+            setProperty(key + "Length", r.length);
+            setProperty(key + "Width", r.width);
+            setProperty(key + "Depth", r.depth);
+            setProperty(key + "PeakTemperature", r.peakTemperature);
+        }
+    }
     if (Pstream::master())
     {
         autoPtr<OFstream> os

@@ -22,7 +22,9 @@ Description
     pool that straddles the boundary is one pool.
 
     Writes postProcessing/<name>/<startTime>/meltPool.csv (every step) and
-    tracks.csv (one row per track, rewritten at each write).
+    tracks.csv (one row per track, rewritten at each write). The track
+    records are kept with each written time (uniform/functionObjects), so
+    a run restarted from it carries on with them.
 
         meltPoolDimensions
         {

@@ -34,7 +34,6 @@ Foam::functionObjects::scanTrackFunctionObject::scanTrackFunctionObject
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    lastTrack_(0),
     outputDir_(outputDirectory(runTime, name))
 {
     const IOdictionary heatSource
@@ -49,12 +48,16 @@ Foam::functionObjects::scanTrackFunctionObject::scanTrackFunctionObject
 }
 
 
-Foam::label Foam::functionObjects::scanTrackFunctionObject::stepTrack()
+Foam::label Foam::functionObjects::scanTrackFunctionObject::stepTrack() const
 {
-    const label track = path_->track(beamTime());
-    if (track > 0)
+    const scalar t = beamTime();
+    label track = 0;
+    for (const scanPath::segment& s : path_->segments())
     {
-        lastTrack_ = track;
+        if (s.track > 0 && s.startTime <= t)
+        {
+            track = max(track, s.track);
+        }
     }
-    return lastTrack_;
+    return track;
 }

@@ -36,16 +36,18 @@ class scanTrackFunctionObject
 :
     public fvMeshFunctionObject
 {
-    label lastTrack_;
-
 protected:
 
     autoPtr<scanPath> path_;
     const fileName outputDir_;
 
     // The track of the step just taken: the one scanned at mid-step, or,
-    // between tracks, the last one scanned (0 before the first).
-    label stepTrack();
+    // between tracks, the last one scanned (0 before the first). From the
+    // scan path alone, so that a restarted run knows it too.
+    label stepTrack() const;
+
+    // The state entry (uniform/functionObjects) of a track, 0-based i.
+    static word trackKey(const label i) { return "track" + Foam::name(i + 1); }
 
     // The beam's mid-step time.
     scalar beamTime() const { return time_.value() - 0.5*time_.deltaTValue(); }

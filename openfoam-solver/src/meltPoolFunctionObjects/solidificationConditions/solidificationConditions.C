@@ -12,6 +12,13 @@ namespace functionObjects
 }
 
 
+namespace
+{
+    // The quantities of the statistics, in tracks_' order.
+    const char* const quantities[3] = {"G", "R", "CoolingRate"};
+}
+
+
 Foam::functionObjects::solidificationConditions::solidificationConditions
 (
     const word& name,
@@ -29,7 +36,23 @@ Foam::functionObjects::solidificationConditions::solidificationConditions
             "time,track,x,y,z,G_K_per_m,R_m_per_s,coolingRate_K_per_s"
         )
     )
-{}
+{
+    // Restarted from a written time: the statistics until then.
+    forAll(tracks_, i)
+    {
+        forAll(tracks_[i], q)
+        {
+            statistics& s = tracks_[i][q];
+            const word key(trackKey(i) + quantities[q]);
+            if (getProperty(key + "Count", s.count))
+            {
+                s.sum = getProperty<scalar>(key + "Sum");
+                s.min = getProperty<scalar>(key + "Min");
+                s.max = getProperty<scalar>(key + "Max");
+            }
+        }
+    }
+}
 
 
 bool Foam::functionObjects::solidificationConditions::execute()
@@ -89,6 +112,20 @@ bool Foam::functionObjects::solidificationConditions::execute()
 
 bool Foam::functionObjects::solidificationConditions::write()
 {
+    // The master's statistics are the ones kept (the state file is the
+    // master's).
+    forAll(tracks_, i)
+    {
+        forAll(tracks_[i], q)
+        {
+            const statistics& s = tracks_[i][q];
+            const word key(trackKey(i) + quantities[q]);
+            setProperty(key + "Count", s.count);
+            setProperty(key + "Sum", s.sum);
+            setProperty(key + "Min", s.min);
+            setProperty(key + "Max", s.max);
+        }
+    }
     if (Pstream::master())
     {
         autoPtr<OFstream> os

@@ -17,7 +17,9 @@ Description
     Writes postProcessing/<name>/<startTime>/solidification.csv (every
     event: time, track, position, G, R, cooling rate) and tracks.csv (per
     track of the scan path: number of events, mean, minimum and maximum of
-    G, R and cooling rate), the latter at each write.
+    G, R and cooling rate), the latter at each write. The statistics are
+    kept with each written time (uniform/functionObjects), so a run
+    restarted from it carries on with them.
 
         solidificationConditions
         {
