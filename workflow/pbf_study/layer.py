@@ -157,7 +157,8 @@ class Layer:
         """Voxelise the bed onto the solid below and melt it. A killed melt
         continues from its last complete write (the solver restarts from
         it, the function objects with their per-track records; the result
-        agrees with an uninterrupted melt to the solvers' round-off)."""
+        agrees with an uninterrupted melt as far as the melt's sensitivity
+        to round-off allows)."""
         prepared = os.path.join(tmp, PREPARED)
         if not os.path.exists(prepared):
             remove(tmp)
@@ -317,12 +318,7 @@ def discard_incomplete_writes(case, log):
 
 
 def latest_time(case):
-    times = []
-    for entry in os.listdir(case):
-        try:
-            times.append((float(entry), entry))
-        except ValueError:
-            pass
+    times = time_directories(case)
     if not times:
         raise StageError("%s has no time directory" % case)
-    return os.path.join(case, max(times)[1])
+    return times[-1][1]
