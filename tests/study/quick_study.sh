@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The quick study end to end, twice (CTest: study.quick):
 #   1. uninterrupted, in a fresh copy of cases/quick-study: both layers
-#      complete and the loop conserves metal (check_study.py says how);
+#      complete, the melts report their progress, and the loop conserves
+#      metal (check_study.py says how);
 #   2. in a second copy, killed (SIGKILL to the whole process group) while
 #      layer 1's melt is running, after its first write, then run again: it
 #      continues that melt from the written time (the solver restarts from
@@ -32,8 +33,10 @@ done
 export PBF_ROOT="$root"
 
 SECONDS=0
-"$work/once/Allrun" > "$work/once.log" 2>&1 || { tail -n 40 "$work/once.log"; exit 1; }
+# A progress line every 10 s of a melt (600 s by default).
+PBF_PROGRESS_SECONDS=10 "$work/once/Allrun" > "$work/once.log" 2>&1 || { tail -n 40 "$work/once.log"; exit 1; }
 echo "uninterrupted run: ${SECONDS} s"
+grep -m 2 "cfd    t = " "$work/once.log" || { echo "no progress line from a melt"; exit 1; }
 tail -n 12 "$work/once.log"
 /usr/bin/python3 "$root/tests/study/check_study.py" "$work/once" 2
 

@@ -10,7 +10,7 @@ import os
 import shutil
 
 from .geometry import number
-from .staging import StageError, remove, run
+from .staging import StageError, clock, remove, run
 
 STAGES = ("floor", "dem", "bed", "cfd", "sample")
 RESUMABLE = ("cfd",)   # a melt killed after a write continues from that time
@@ -70,12 +70,14 @@ def check_stl(file):
 
 
 class Layer:
-    def __init__(self, study, geometry, index, directory, previous):
+    def __init__(self, study, geometry, index, directory, previous, report, progress_seconds):
         self.study = study
         self.geometry = geometry
         self.number = index             # 1-based
         self.directory = directory
         self.previous = previous          # the Layer below, or None
+        self.report = report              # prints a progress line of a long stage
+        self.progress_seconds = progress_seconds
 
     def path(self, *parts):
         return os.path.join(self.directory, *parts)
@@ -243,7 +245,15 @@ class Layer:
             earlier = len(glob.glob(log + ".*")) + 1
             os.rename(log, "%s.%d" % (log, earlier))
         solver = ["meltPoolFoam", "-case", tmp]
-        run(solver if ranks == 1 else ["mpirun", "-np", str(ranks)] + solver + ["-parallel"], log)
+
+        def progress(seconds):
+            reached = max([restart] + solver_times(log))
+            done = (reached - restart) / (end_time - restart)
+            left = clock(seconds * (1 - done) / done) if done > 0 else "unknown"
+            self.report("t = %.4g of %.4g s (%.1f %%), %s in this run, ~%s left at its pace"
+                        % (reached, end_time, 100 * reached / end_time, clock(seconds), left))
+        run(solver if ranks == 1 else ["mpirun", "-np", str(ranks)] + solver + ["-parallel"], log,
+            watch=progress, every=self.progress_seconds)
         if ranks > 1:
             run(["reconstructPar", "-case", tmp], os.path.join(tmp, "log.reconstructPar"))
             for processor in glob.glob(os.path.join(tmp, "processor*")):
@@ -288,6 +298,14 @@ def time_directories(case):
     return sorted(times)
 
 
+def solver_times(log):
+    """The times of the steps an OpenFOAM solver's log shows ("Time = t")."""
+    if not os.path.exists(log):
+        return []
+    with open(log, errors="replace") as file:
+        return [float(line.split()[2]) for line in file if line.startswith("Time = ") and len(line.split()) == 3]
+
+
 def discard_incomplete_writes(case, log):
     """The time a killed solver run can restart from; later writes are removed.
 
@@ -296,13 +314,13 @@ def discard_incomplete_writes(case, log):
     reductions, so every rank has finished writing; or once the solver has
     ended. The function objects' output from runs that started later than
     that time is removed too."""
-    started, ended = [0.0], False
+    started = [0.0]
     for name in glob.glob(log + "*"):
-        with open(name, errors="replace") as file:
-            for line in file:
-                if line.startswith("Time = ") and len(line.split()) == 3:
-                    started.append(float(line.split()[2]))
-                ended = ended or (name == log and line.strip() == "End")
+        started += solver_times(name)
+    ended = False
+    if os.path.exists(log):
+        with open(log, errors="replace") as file:
+            ended = any(line.strip() == "End" for line in file)
     processors = sorted(glob.glob(os.path.join(case, "processor*")))
     written = time_directories(processors[0] if processors else case)
     restart = max([t for t, _ in written if ended or t < max(started)] + [0.0])

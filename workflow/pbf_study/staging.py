@@ -28,15 +28,25 @@ def remove(path):
         os.remove(path)
 
 
-def run(command, log, cwd=None):
-    """Runs command, its output into the file log; StageError with the log's tail if it fails."""
+def run(command, log, cwd=None, watch=None, every=600):
+    """Runs command, its output into the file log; StageError with the log's tail if it fails.
+
+    watch, if given, is called every `every` seconds while it runs, with
+    the seconds since it started (a progress report for long runs)."""
     with open(log, "w") as out:
         out.write("$ " + " ".join(command) + "\n")
         out.flush()
         try:
-            code = subprocess.run(command, cwd=cwd, stdout=out, stderr=subprocess.STDOUT).returncode
+            process = subprocess.Popen(command, cwd=cwd, stdout=out, stderr=subprocess.STDOUT)
         except FileNotFoundError:
             raise StageError("%s not found: source etc/bashrc and build the project (etc/build)" % command[0])
+        start = time.monotonic()
+        while True:
+            try:
+                code = process.wait(timeout=every if watch else None)
+                break
+            except subprocess.TimeoutExpired:
+                watch(time.monotonic() - start)
     if code != 0:
         with open(log, errors="replace") as out:
             tail = "".join(out.readlines()[-25:])

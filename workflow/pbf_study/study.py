@@ -11,6 +11,7 @@ from .staging import Stage, StageError, clock, recorded_times
 from .study_dict import StudyDictError, read_study_dict
 
 PARAMETERS_RUN = "parameters-run.json"   # the parameters the finished stages were run with
+PROGRESS_SECONDS = 600   # a line on a running melt's progress this often (PBF_PROGRESS_SECONDS)
 
 
 def check_unchanged(directory, study):
@@ -50,7 +51,11 @@ def run_study(directory, out=sys.stdout):
     for k in range(1, study["layers"] + 1):
         layer_directory = os.path.join(directory, "layer-%02d" % k)
         os.makedirs(layer_directory, exist_ok=True)
-        previous = Layer(study, geometry, k, layer_directory, previous)
+
+        def report(text, k=k):
+            print("layer %d/%d  cfd    %s" % (k, study["layers"], text), file=out, flush=True)
+        previous = Layer(study, geometry, k, layer_directory, previous, report,
+                         float(os.environ.get("PBF_PROGRESS_SECONDS", PROGRESS_SECONDS)))
         layers.append(previous)
     outputs = {"floor": "floor.stl"}
     stages = [Stage(layer, name, layer.path(outputs.get(name, name)), getattr(layer, name),
