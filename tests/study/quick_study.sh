@@ -17,7 +17,9 @@
 #      mended the next run redoes only layer 2's cfd and sample, with the
 #      same results as run 1.
 # All runs take their CFD template from a copy of cases/single-layer-melt
-# (run 3 breaks and mends it).
+# (run 3 breaks and mends it), and melt on 2 ranks as the default study
+# does (decomposePar, mpirun, reconstructPar; a resumed melt restarts from
+# the processor directories).
 set -euo pipefail
 root="$(cd "${1:-$(dirname "$0")/../..}" && pwd)"
 export PBF_BUILD_DIR="${2:-${PBF_BUILD_DIR:-$root/build}}"
@@ -26,7 +28,7 @@ trap 'rm -rf "$work"' EXIT
 cp -r "$root/cases/single-layer-melt" "$work/template"
 for run in once resumed; do
     mkdir -p "$work/$run/system"
-    printf '#include "%s"\ncfdTemplate "%s";\n' "$root/cases/quick-study/system/studyDict" "$work/template" \
+    printf '#include "%s"\ncfdTemplate "%s";\nranks 2;\n' "$root/cases/quick-study/system/studyDict" "$work/template" \
         > "$work/$run/system/studyDict"
     cp "$root/cases/quick-study/Allrun" "$root/cases/quick-study/Allclean" "$work/$run/"
 done
@@ -47,12 +49,15 @@ leader=$!
 melt="$work/resumed/layer-01/cfd.tmp"
 # the first write time, named as OpenFOAM names it (timeFormat general)
 first_write=$(awk '/^ *writeInterval/ { sub(";", "", $2); printf "%g", $2; exit }' "$root/cases/quick-study/system/studyDict")
-until [ -d "$melt/$first_write" ] && grep -q "^Time = " <(sed -n "/^Time = $first_write\$/,\$p" "$melt/log.meltPoolFoam" | sed 1d); do
+until [ -d "$melt/processor0/$first_write" ] && grep -q "^Time = " <(sed -n "/^Time = $first_write\$/,\$p" "$melt/log.meltPoolFoam" | sed 1d); do
     kill -0 "$leader" 2>/dev/null || { echo "run 2 ended before its melt wrote $first_write"; tail -n 30 "$work/resumed.log"; exit 1; }
     sleep 0.5
 done
 kill -KILL -- "-$leader"
+# mpirun starts its ranks in process groups of their own
+pkill -KILL -f -- "-case $melt -parallel" || true
 wait "$leader" 2>/dev/null || true
+while pgrep -f -- "-case $melt -parallel" > /dev/null; do sleep 0.2; done
 echo "killed run 2 during layer 1's melt; layer-01 then held: $(ls "$work/resumed/layer-01" | tr "\n" " ")"
 [ ! -e "$work/resumed/layer-01/cfd" ] || { echo "the killed melt left a finished-looking cfd/"; exit 1; }
 "$work/resumed/Allrun" > "$work/resumed-2.log" 2>&1 || { tail -n 40 "$work/resumed-2.log"; exit 1; }

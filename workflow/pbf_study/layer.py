@@ -15,6 +15,7 @@ from .staging import StageError, clock, remove, run
 STAGES = ("floor", "dem", "bed", "cfd", "sample")
 RESUMABLE = ("cfd",)   # a melt killed after a write continues from that time
 PREPARED = "prepared"  # in cfd.tmp once the case is set up: its end time
+SOLVED = "solved"      # in cfd.tmp once the melt has run to its end (and been reconstructed)
 
 
 def bridge():
@@ -238,6 +239,21 @@ class Layer:
         return end_time
 
     def melt(self, tmp, end_time):
+        solved = os.path.join(tmp, SOLVED)
+        if not os.path.exists(solved):
+            self.solve(tmp, end_time)
+            open(solved, "w").close()
+        for processor in glob.glob(os.path.join(tmp, "processor*")):
+            shutil.rmtree(processor)
+        reached = float(os.path.basename(latest_time(tmp)))
+        if reached < end_time * (1 - 1e-6):
+            raise StageError("meltPoolFoam stopped at t = %g s before endTime %g s (log: %s)"
+                             % (reached, end_time, os.path.join(tmp, "log.meltPoolFoam")))
+        run(["postProcess", "-case", tmp, "-func", "metalVolume", "-time",
+             "0," + os.path.basename(latest_time(tmp))], os.path.join(tmp, "log.metalVolume"))
+
+    def solve(self, tmp, end_time):
+        """meltPoolFoam from the last complete write (0 at first), reconstructed if decomposed."""
         ranks = self.study["ranks"]
         log = os.path.join(tmp, "log.meltPoolFoam")
         restart = discard_incomplete_writes(tmp, log)
@@ -256,14 +272,6 @@ class Layer:
             watch=progress, every=self.progress_seconds)
         if ranks > 1:
             run(["reconstructPar", "-case", tmp], os.path.join(tmp, "log.reconstructPar"))
-            for processor in glob.glob(os.path.join(tmp, "processor*")):
-                shutil.rmtree(processor)
-        reached = float(os.path.basename(latest_time(tmp)))
-        if reached < end_time * (1 - 1e-6):
-            raise StageError("meltPoolFoam stopped at t = %g s before endTime %g s (log: %s)"
-                             % (reached, end_time, os.path.join(tmp, "log.meltPoolFoam")))
-        run(["postProcess", "-case", tmp, "-func", "metalVolume", "-time",
-             "0," + os.path.basename(latest_time(tmp))], os.path.join(tmp, "log.metalVolume"))
 
     def metal_volumes(self):
         """OpenFOAM's volIntegrate(alpha.metal) at the start and the end of the melt."""
