@@ -38,7 +38,10 @@ set_tests_properties(bridge.voxelise_bad_input PROPERTIES LABELS bridge TIMEOUT 
 # All the surface physics on one rank and decomposed on two: same melt pools.
 add_test(NAME solver.decomposed_melt
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/decomposed_melt.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:surface-bridge>)
-set_tests_properties(solver.decomposed_melt PROPERTIES LABELS "openfoam;verification" TIMEOUT 600)
+# PROCESSORS 2: its 2 MPI ranks busy-wait for each other, and beside another
+# 2-rank test on 2 cores both crawled (seen: 4.6 min of CPU per rank for
+# what takes 20 s alone); ctest -j2 runs a test that needs 2 slots alone.
+set_tests_properties(solver.decomposed_melt PROPERTIES LABELS "openfoam;verification" TIMEOUT 600 PROCESSORS 2)
 
 # The shipped example, end to end with LIGGGHTS, the bridge and OpenFOAM.
 add_test(NAME case.powder_layer
@@ -74,5 +77,5 @@ add_test(NAME study.quick
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/quick_study.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME study.bad_input
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/study_bad_input.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(study.quick PROPERTIES LABELS "study;liggghts;openfoam" TIMEOUT 1500)
+set_tests_properties(study.quick PROPERTIES LABELS "study;liggghts;openfoam" TIMEOUT 1500 PROCESSORS 2)
 set_tests_properties(study.bad_input PROPERTIES LABELS "study" TIMEOUT 600)
