@@ -20,6 +20,7 @@
 # melt pool (meltPoolDimensions), number of solidification events and
 # mean G, R and cooling rate (solidificationConditions) within 1 %; the
 # energy balance closes within 2 % and the metal mass within 1e-6 on both.
+# PBF_KEEP=1 keeps the work directory (its path is printed) to look at.
 set -euo pipefail
 root=$1 bridge=$2
 source "$root/etc/bashrc"
