@@ -1,10 +1,6 @@
 #include "thermocapillary.H"
 #include "TableBase.H"
 #include "fvcGrad.H"
-#include "fvcDiv.H"
-#include "fvcAverage.H"
-#include "surfaceInterpolate.H"
-#include "zeroGradientFvPatchFields.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -27,15 +23,8 @@ Foam::surfaceForceModels::thermocapillary::thermocapillary
     surfaceForceModel(name),
     dictName_(metalDict.name()),
     sigma_(Function1<scalar>::New("surfaceTension", metalDict)),
-    alphaSmoothingPasses_(dict.get<label>("alphaSmoothingPasses")),
-    curvatureSmoothingPasses_(dict.get<label>("curvatureSmoothingPasses"))
+    curvature_(interfaceCurvature::New(dict))
 {
-    if (alphaSmoothingPasses_ < 0 || curvatureSmoothingPasses_ < 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "alphaSmoothingPasses and curvatureSmoothingPasses must be >= 0"
-            << exit(FatalIOError);
-    }
     const auto* table = dynamic_cast<const Function1Types::TableBase<scalar>*>(sigma_.get());
     if (!table)
     {
@@ -104,54 +93,6 @@ void Foam::surfaceForceModels::thermocapillary::checkRange(const interfaceState&
 }
 
 
-Foam::tmp<Foam::volScalarField>
-Foam::surfaceForceModels::thermocapillary::curvature(const interfaceState& state) const
-{
-    const fvMesh& mesh = state.alpha.mesh();
-
-    // With the metal fraction's boundary conditions, re-evaluated after
-    // every pass, so that a boundary does not hold the unsmoothed values.
-    volScalarField smoothAlpha("smoothAlpha", state.alpha);
-    for (label pass = 0; pass < alphaSmoothingPasses_; ++pass)
-    {
-        smoothAlpha = fvc::average(fvc::interpolate(smoothAlpha));
-        smoothAlpha.correctBoundaryConditions();
-    }
-    const surfaceVectorField gradAlphaf(fvc::interpolate(fvc::grad(smoothAlpha)));
-
-    tmp<volScalarField> tkappa
-    (
-        new volScalarField
-        (
-            IOobject("curvature", mesh.time().timeName(), mesh),
-            mesh,
-            dimensionedScalar(dimless/dimLength, Zero),
-            zeroGradientFvPatchScalarField::typeName
-        )
-    );
-    volScalarField& kappa = tkappa.ref();
-    kappa.primitiveFieldRef() =
-        -fvc::div((gradAlphaf/(mag(gradAlphaf) + state.deltaN)) & mesh.Sf())().primitiveField();
-    kappa.correctBoundaryConditions();
-
-    if (curvatureSmoothingPasses_ > 0)
-    {
-        const volScalarField weight(mag(fvc::grad(state.alpha)));
-        const scalarField weightSum
-        (
-            fvc::average(fvc::interpolate(weight))().primitiveField() + VSMALL
-        );
-        for (label pass = 0; pass < curvatureSmoothingPasses_; ++pass)
-        {
-            kappa.primitiveFieldRef() =
-                fvc::average(fvc::interpolate(weight*kappa))().primitiveField()/weightSum;
-            kappa.correctBoundaryConditions();
-        }
-    }
-    return tkappa;
-}
-
-
 void Foam::surfaceForceModels::thermocapillary::addStress
 (
     const interfaceState& state,
@@ -160,7 +101,7 @@ void Foam::surfaceForceModels::thermocapillary::addStress
 ) const
 {
     checkRange(state);
-    const volScalarField kappa(curvature(state));
+    const volScalarField kappa(curvature_->curvature(state.alpha, state.deltaN));
     const volVectorField gradT(fvc::grad(state.T));
     const scalarField sigma(sigma_->value(state.T.primitiveField()));
     forAll(normalStress, celli)

@@ -21,24 +21,16 @@ Description
     metal starts to melt; a liquid surface hotter than its last point
     stops the run. Both say which entry and range.
 
-    The curvature kappa = -div(n) is that of the metal fraction smoothed by
-    alphaSmoothingPasses passes of face-to-cell averaging (each a diffusion
-    over a quarter of a cell spacing squared per direction; after N passes
-    the smoothing length is sqrt(N)/2 cells), as curvature from a convolved
-    volume fraction is much smoother than from the raw one (Williams, Kothe
-    and Puckett 1998; Lafaurie et al., J. Comput. Phys. 113 (1994) 134). It
-    is then averaged along the interface curvatureSmoothingPasses times,
-    each cell with its neighbours weighted by |grad alpha|, which filters
-    the grid-scale noise that drives spurious currents and extends the
-    interface's curvature across its width. Both trade resolution of
-    curvature (features a few smoothing lengths across) for accuracy; the
-    static-droplet verification case gives the figures.
+    The curvature kappa is the method named by the entry `curvature`
+    (interfaceCurvature.H): heightFunction (uniform Cartesian meshes; the
+    cases' choice) or smoothedAlpha (any mesh; the default, with its
+    entries alphaSmoothingPasses and curvatureSmoothingPasses). The
+    static-droplet verification case gives the figures of both.
 
         surfaceTension
         {
             type                        thermocapillary;
-            alphaSmoothingPasses        16;
-            curvatureSmoothingPasses    4;
+            curvature                   heightFunction;
         }
 
 \*---------------------------------------------------------------------------*/
@@ -48,6 +40,7 @@ Description
 
 #include "surfaceForceModel.H"
 #include "Function1.H"
+#include "interfaceCurvature.H"
 
 namespace Foam
 {
@@ -65,10 +58,8 @@ class thermocapillary
     scalarField temperatures_;
     scalarField slopes_;
 
-    const label alphaSmoothingPasses_;
-    const label curvatureSmoothingPasses_;
-
-    tmp<volScalarField> curvature(const interfaceState& state) const;
+    // The curvature method (entry `curvature`, see interfaceCurvature.H).
+    autoPtr<interfaceCurvature> curvature_;
 
     scalar slope(const scalar T) const;
 

@@ -1,0 +1,129 @@
+/*---------------------------------------------------------------------------*\
+    meltPoolModels: physics models of the PBF melt-pool solver.
+    Licence: GPL-3.0-or-later (see LICENSE at the top of the repository).
+
+Class
+    Foam::interfaceCurvatures::heightFunction
+
+Description
+    Curvature from height functions on a uniform Cartesian mesh (Cummins,
+    Francois and Kothe, Comput. Struct. 83 (2005) 425; Francois et al.,
+    J. Comput. Phys. 213 (2006) 141; with the adaptive column length of
+    Popinet, J. Comput. Phys. 228 (2009) 5838), in 2-D (one empty
+    direction) and 3-D.
+
+    In every interface cell (metal fraction strictly between
+    pureTolerance and 1 - pureTolerance), along the direction d of the
+    largest component of the normal (Youngs' 3x3(x3) differences of alpha),
+    the interface position H is measured in the 3 (2-D) or 3x3 (3-D)
+    columns through the cell and its neighbours across d: each column
+    extends from the cell's row until it reaches a pure gas cell on the gas
+    side and a pure metal cell on the metal side (at most maxColumnCells
+    cells each way), and H is the column's base plus the summed metal (or
+    gas) fraction times the spacing. Then, with central differences of H
+    across d,
+        2-D: kappa = s H''/(1 + H'^2)^(3/2)
+        3-D: kappa = s [H_xx (1 + H_y^2) + H_yy (1 + H_x^2)
+                        - 2 H_xy H_x H_y]/(1 + H_x^2 + H_y^2)^(3/2),
+    s = +1 if the metal lies on the +d side, -1 otherwise (positive for
+    convex metal). Second-order accurate; it converges under refinement,
+    which curvature from -div(n) does not (Cummins et al. 2005).
+
+    Where no direction gives a complete, consistent set of columns (under-
+    resolved features: a column without a pure end, or neighbouring
+    heights more than two cells apart), the cell takes the mean of its
+    neighbours' height-function curvatures (3x3(x3) block), or, with none,
+    the smoothedAlpha curvature (alphaSmoothingPasses,
+    curvatureSmoothingPasses; defaults 24 and 8). The curvature is then
+    extended two cells into the pure cells beside the interface (mean of
+    the neighbours that have one), so that every face where the balanced
+    face force is non-zero sees the interface's curvature.
+
+    The mesh must be one uniform Cartesian block of cells (any number of
+    blockMesh blocks, the same spacing per direction everywhere): checked
+    on first use, a FatalError naming this entry otherwise. Its sides may
+    be symmetry planes (mirrored), cyclic (wrapped) or anything else
+    (values of the boundary cell held). Decomposed, the metal fraction is
+    gathered to every rank (Pstream::listCombineGather/Scatter, one field
+    of the whole mesh a step), and every rank evaluates the interface of
+    the whole mesh, so the result does not depend on the decomposition.
+
+        curvature           heightFunction;
+        pureTolerance       1e-6;   // optional
+        maxColumnCells      5;      // optional
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef heightFunctionCurvature_H
+#define heightFunctionCurvature_H
+
+#include "interfaceCurvature.H"
+#include "smoothedAlphaCurvature.H"
+#include "FixedList.H"
+
+namespace Foam
+{
+namespace interfaceCurvatures
+{
+
+class heightFunction
+:
+    public interfaceCurvature
+{
+    const fileName dictName_;
+    const scalar pureTolerance_;
+    const label maxColumnCells_;
+    const smoothedAlpha fallback_;
+
+    // The grid, found on first use.
+    mutable bool gridFound_;
+    mutable FixedList<label, 3> n_;         // cells per direction
+    mutable FixedList<scalar, 3> h_;        // spacing per direction
+    mutable FixedList<bool, 3> active_;     // not empty
+    // Per side (2 d + 0 at the minimum, + 1 at the maximum):
+    // 0 hold the boundary cell's value, 1 mirror, 2 periodic.
+    mutable FixedList<label, 6> side_;
+    mutable labelList gridIndex_;           // of every local cell
+
+    void findGrid(const fvMesh& mesh) const;
+
+    // Index of (i, j, k) in the grid, i, j, k possibly outside it.
+    label index(label i, label j, label k) const;
+
+    label wrap(const label i, const label d) const;
+
+    // The interface position along d in the column through cell ijk,
+    // relative to row r0's cell centre [m]; false if it is incomplete.
+    bool columnHeight
+    (
+        const scalarField& a,
+        const FixedList<label, 3>& ijk,
+        const label d,
+        const label s,
+        scalar& H
+    ) const;
+
+    bool cellCurvature
+    (
+        const scalarField& a,
+        const FixedList<label, 3>& ijk,
+        scalar& kappa
+    ) const;
+
+public:
+
+    TypeName("heightFunction");
+
+    explicit heightFunction(const dictionary& dict);
+
+    tmp<volScalarField> curvature
+    (
+        const volScalarField& alpha,
+        const dimensionedScalar& deltaN
+    ) const override;
+};
+
+} // End namespace interfaceCurvatures
+} // End namespace Foam
+
+#endif

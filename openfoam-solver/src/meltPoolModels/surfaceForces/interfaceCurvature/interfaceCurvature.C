@@ -1,0 +1,25 @@
+#include "interfaceCurvature.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(interfaceCurvature, 0);
+    defineRunTimeSelectionTable(interfaceCurvature, dictionary);
+}
+
+
+Foam::autoPtr<Foam::interfaceCurvature> Foam::interfaceCurvature::New
+(
+    const dictionary& dict
+)
+{
+    const word type(dict.lookupOrDefault<word>("curvature", "smoothedAlpha"));
+    Info<< "Interface curvature: " << type << endl;
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(type);
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup(dict, "curvature", type, *dictionaryConstructorTablePtr_)
+            << exit(FatalIOError);
+    }
+    return autoPtr<interfaceCurvature>(cstrIter()(dict));
+}
