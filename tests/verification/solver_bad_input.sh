@@ -73,6 +73,19 @@ fresh sigma-twice static-droplet
 foamDictionary -entry sigma -set 1.5 "$work/sigma-twice/constant/transportProperties" > /dev/null
 expect_fatal sigma-twice "Entry 'sigma' of .* must be 0"
 
+# The height-function curvature on a mesh that is not uniform Cartesian
+# (graded cells), and an unknown curvature method.
+rm -rf "$work/graded-mesh"
+cp -r "$PBF_ROOT/cases/verification/static-droplet" "$work/graded-mesh"
+sed -i 's/simpleGrading (1 1 1)/simpleGrading (2 1 1)/' "$work/graded-mesh/system/blockMeshDict"
+(cd "$work/graded-mesh" && ./Allclean && cp -r 0.orig 0 && blockMesh && setAlphaField) > "$work/graded-mesh.prepare.log" 2>&1 \
+    || { echo "FAIL graded-mesh: could not prepare the case"; tail "$work/graded-mesh.prepare.log"; }
+expect_fatal graded-mesh "Entry 'curvature heightFunction' in .*surfaceProperties.* needs a uniform Cartesian mesh"
+
+fresh unknown-curvature static-droplet
+foamDictionary -entry forces/surfaceTension/curvature -set heightFunktion "$work/unknown-curvature/constant/surfaceProperties" > /dev/null
+expect_fatal unknown-curvature "Unknown curvature type heightFunktion"
+
 # Evaporation constants: negative, out of range, missing.
 fresh negative-recoil recoil-pressure
 override_metal negative-recoil "recoilCoefficient -0.54;"

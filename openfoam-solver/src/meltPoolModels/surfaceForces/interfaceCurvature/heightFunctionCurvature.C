@@ -522,18 +522,26 @@ Foam::interfaceCurvatures::heightFunction::curvature
             << " heights, " << unresolved.size() << " from smoothedAlpha" << endl;
     }
 
-    // Two cells into the pure cells beside the interface.
+    // Two cells into the pure cells beside the interface: each sweep the
+    // cells without a curvature next to those with one.
+    DynamicList<label> front;
+    forAll(state, g)
+    {
+        if (state[g] != 0) front.append(g);
+    }
+    List<char> queued(N, char(0));
     for (label sweep = 0; sweep < 2; ++sweep)
     {
         DynamicList<label> next;
-        forAll(state, g)
+        for (const label g : front)
         {
-            if (state[g] == 0)
+            const label nb = block(g);
+            for (label b = 0; b < nb; ++b)
             {
-                const label nb = block(g);
-                for (label b = 0; b < nb; ++b)
+                if (state[nbs[b]] == 0 && !queued[nbs[b]])
                 {
-                    if (state[nbs[b]] != 0) { next.append(g); break; }
+                    queued[nbs[b]] = 1;
+                    next.append(nbs[b]);
                 }
             }
         }
@@ -554,6 +562,7 @@ Foam::interfaceCurvatures::heightFunction::curvature
             k[next[ni]] = values[ni];
             state[next[ni]] = 3;
         }
+        front.transfer(next);
     }
 
     tmp<volScalarField> tkappa
