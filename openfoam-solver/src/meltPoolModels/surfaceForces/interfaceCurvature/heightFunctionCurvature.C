@@ -518,8 +518,16 @@ Foam::interfaceCurvatures::heightFunction::curvature
     }
     if (debug)
     {
-        Info<< "heightFunction: " << failed.size() << " interface cells without"
-            << " heights, " << unresolved.size() << " from smoothedAlpha" << endl;
+        label interface = 0, sharpFailed = 0;
+        forAll(state, g)
+        {
+            if (state[g] != 0) ++interface;
+            if (state[g] == 2 && a[g] > 0.01 && a[g] < 0.99) ++sharpFailed;
+        }
+        Info<< "heightFunction: " << interface << " interface cells, "
+            << failed.size() << " without heights (" << sharpFailed
+            << " of them with 0.01 < alpha < 0.99), " << unresolved.size()
+            << " from smoothedAlpha" << endl;
     }
 
     // Two cells into the pure cells beside the interface: each sweep the
