@@ -23,8 +23,10 @@ Description
 
     The curvature kappa is the method named by the entry `curvature`
     (interfaceCurvature.H): heightFunction (uniform Cartesian meshes; the
-    cases' choice) or smoothedAlpha (any mesh; the default, with its
-    entries alphaSmoothingPasses and curvatureSmoothingPasses). The
+    surface-force verification cases' choice) or smoothedAlpha (any mesh;
+    the default, with its entries alphaSmoothingPasses and
+    curvatureSmoothingPasses; the melt template's choice, see
+    cases/single-layer-melt/constant/surfaceProperties). The
     static-droplet verification case gives the figures of both.
 
         surfaceTension
