@@ -485,6 +485,24 @@ Foam::interfaceCurvatures::heightFunction::curvature
         }
     }
 
+    // The mean curvature of the cells of g's block whose state lies in
+    // [lo, hi], and (count) how many there are.
+    auto blockMean = [&](const label g, const char lo, const char hi, label& count)
+    {
+        scalar sum = 0;
+        count = 0;
+        const label nb = block(g);
+        for (label b = 0; b < nb; ++b)
+        {
+            if (state[nbs[b]] >= lo && state[nbs[b]] <= hi)
+            {
+                sum += k[nbs[b]];
+                ++count;
+            }
+        }
+        return count ? sum/count : scalar(0);
+    };
+
     // Failed interface cells: the mean of their neighbours', else the
     // smoothed-alpha curvature. Every rank has the whole field, so all
     // take the same decisions.
@@ -492,14 +510,9 @@ Foam::interfaceCurvatures::heightFunction::curvature
     scalarField filled(failed.size(), Zero);
     forAll(failed, fi)
     {
-        scalar sum = 0;
         label count = 0;
-        const label nb = block(failed[fi]);
-        for (label b = 0; b < nb; ++b)
-        {
-            if (state[nbs[b]] == 1) { sum += k[nbs[b]]; ++count; }
-        }
-        if (count) filled[fi] = sum/count; else unresolved.append(failed[fi]);
+        filled[fi] = blockMean(failed[fi], 1, 1, count);
+        if (!count) unresolved.append(failed[fi]);
     }
     forAll(failed, fi)
     {
@@ -556,14 +569,8 @@ Foam::interfaceCurvatures::heightFunction::curvature
         scalarField values(next.size(), Zero);
         forAll(next, ni)
         {
-            scalar sum = 0;
             label count = 0;
-            const label nb = block(next[ni]);
-            for (label b = 0; b < nb; ++b)
-            {
-                if (state[nbs[b]] != 0) { sum += k[nbs[b]]; ++count; }
-            }
-            values[ni] = sum/count;
+            values[ni] = blockMean(next[ni], 1, 3, count);
         }
         forAll(next, ni)
         {
