@@ -7,7 +7,6 @@
 #include "processorCyclicPolyPatch.H"
 #include "symmetryPlanePolyPatch.H"
 #include "symmetryPolyPatch.H"
-#include "zeroGradientFvPatchFields.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -580,16 +579,7 @@ Foam::interfaceCurvatures::heightFunction::curvature
         front.transfer(next);
     }
 
-    tmp<volScalarField> tkappa
-    (
-        new volScalarField
-        (
-            IOobject("curvature", mesh.time().timeName(), mesh),
-            mesh,
-            dimensionedScalar(dimless/dimLength, Zero),
-            zeroGradientFvPatchScalarField::typeName
-        )
-    );
+    tmp<volScalarField> tkappa(zeroCurvature(mesh));
     scalarField& kappa = tkappa.ref().primitiveFieldRef();
     forAll(gridIndex_, celli)
     {

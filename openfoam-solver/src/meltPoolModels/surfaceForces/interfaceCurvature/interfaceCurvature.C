@@ -1,4 +1,6 @@
 #include "interfaceCurvature.H"
+#include "fvMesh.H"
+#include "zeroGradientFvPatchFields.H"
 
 namespace Foam
 {
@@ -22,4 +24,22 @@ Foam::autoPtr<Foam::interfaceCurvature> Foam::interfaceCurvature::New
             << exit(FatalIOError);
     }
     return autoPtr<interfaceCurvature>(cstrIter()(dict));
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::interfaceCurvature::zeroCurvature
+(
+    const fvMesh& mesh
+)
+{
+    return tmp<volScalarField>
+    (
+        new volScalarField
+        (
+            IOobject("curvature", mesh.time().timeName(), mesh),
+            mesh,
+            dimensionedScalar(dimless/dimLength, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        )
+    );
 }

@@ -41,6 +41,12 @@ namespace Foam
 
 class interfaceCurvature
 {
+protected:
+
+    // A curvature field of zeros on mesh, zero-gradient at its boundaries,
+    // for the methods to fill.
+    static tmp<volScalarField> zeroCurvature(const fvMesh& mesh);
+
 public:
 
     TypeName("interfaceCurvature");

@@ -3,7 +3,6 @@
 #include "fvcDiv.H"
 #include "fvcAverage.H"
 #include "surfaceInterpolate.H"
-#include "zeroGradientFvPatchFields.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -63,16 +62,7 @@ Foam::interfaceCurvatures::smoothedAlpha::curvature
     }
     const surfaceVectorField gradAlphaf(fvc::interpolate(fvc::grad(smoothAlpha)));
 
-    tmp<volScalarField> tkappa
-    (
-        new volScalarField
-        (
-            IOobject("curvature", mesh.time().timeName(), mesh),
-            mesh,
-            dimensionedScalar(dimless/dimLength, Zero),
-            zeroGradientFvPatchScalarField::typeName
-        )
-    );
+    tmp<volScalarField> tkappa(zeroCurvature(mesh));
     volScalarField& kappa = tkappa.ref();
     kappa.primitiveFieldRef() =
         -fvc::div((gradAlphaf/(mag(gradAlphaf) + deltaN)) & mesh.Sf())().primitiveField();
