@@ -4,6 +4,8 @@ add_library(surface_bridge
     src/height_map.cpp
     src/liggghts_dump.cpp
     src/repose_angle.cpp
+    src/foam_dictionary.cpp
+    src/foam_tokens.cpp
     src/openfoam_case.cpp
     src/openfoam_reader.cpp
     src/run_program.cpp
@@ -20,7 +22,8 @@ target_link_libraries(surface_bridge PUBLIC Eigen3::Eigen)
 target_compile_options(surface_bridge PRIVATE -Wall -Wextra -Wpedantic)
 
 add_executable(surface-bridge app/main.cpp app/voxelise_command.cpp app/bed_metrics_command.cpp
-    app/repose_angle_command.cpp app/sample_command.cpp app/particles_vtp_command.cpp)
+    app/repose_angle_command.cpp app/sample_command.cpp app/particles_vtp_command.cpp
+    app/foam_dictionary_command.cpp)
 target_link_libraries(surface-bridge PRIVATE surface_bridge)
 # sample renders its height map with the plot script of this source tree.
 target_compile_definitions(surface-bridge PRIVATE

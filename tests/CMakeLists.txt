@@ -6,6 +6,7 @@ include(GoogleTest)
 
 add_executable(surface_bridge_unit_tests
     unit/test_bed_metrics.cpp
+    unit/test_foam_dictionary.cpp
     unit/test_height_field_mesh.cpp
     unit/test_height_map.cpp
     unit/test_liggghts_dump.cpp
@@ -29,11 +30,14 @@ add_test(NAME bridge.sample_known_surface
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/sample_known_surface.sh $<TARGET_FILE:surface-bridge>)
 add_test(NAME bridge.sample_bad_input
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/sample_bad_input.sh $<TARGET_FILE:surface-bridge>)
+# The reader of OpenFOAM files on binary fields that OpenFOAM wrote (foamFormatConvert).
+add_test(NAME bridge.read_fields_openfoam_wrote
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/read_fields_openfoam_wrote.sh $<TARGET_FILE:surface-bridge>)
 # sample on a real melt: meltPoolFoam melts one track over voxelised particles (~40 s).
 add_test(NAME bridge.sample_after_melt
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/sample_after_melt.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:surface-bridge>)
 set_tests_properties(bridge.voxelise_volume_integral bridge.sample_known_surface bridge.sample_bad_input
-    bridge.sample_after_melt PROPERTIES LABELS openfoam TIMEOUT 300)
+    bridge.sample_after_melt bridge.read_fields_openfoam_wrote PROPERTIES LABELS openfoam TIMEOUT 300)
 set_tests_properties(bridge.voxelise_bad_input PROPERTIES LABELS bridge TIMEOUT 120)
 # All the surface physics on one rank and decomposed on two: same melt pools.
 add_test(NAME solver.decomposed_melt

@@ -17,6 +17,7 @@ const char* const usage =
     "  sample       melted layer (OpenFOAM case) -> floor STL of the next layer,\n"
     "               height map, roughness, volumes\n"
     "  particles-vtp LIGGGHTS dump -> VTK PolyData (.vtp) of the particles for ParaView\n"
+    "  foam-dictionary OpenFOAM dictionary or field -> its entries as JSON\n"
     "Run `surface-bridge <verb> --help` for the options of a verb.\n";
 
 } // namespace
@@ -37,6 +38,8 @@ int main(int argc, char** argv)
             return surface_bridge::runSample(surface_bridge::Arguments(verb, words), std::cout);
         if (verb == "particles-vtp")
             return surface_bridge::runParticlesVtp(surface_bridge::Arguments(verb, words), std::cout);
+        if (verb == "foam-dictionary")
+            return surface_bridge::runFoamDictionary(surface_bridge::Arguments(verb, words), std::cout);
         if (verb == "--help" || verb == "-h")
         {
             std::cout << usage;

@@ -1,150 +1,75 @@
 #include "surface_bridge/openfoam_reader.hpp"
 
 #include "surface_bridge/error.hpp"
+#include "surface_bridge/foam_dictionary.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <iterator>
+#include <cstdlib>
 #include <optional>
-#include <sstream>
 
 namespace surface_bridge {
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string readWholeFile(const fs::path& file)
+double numberOf(const FoamToken& token, const std::string& what)
 {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-        throw InputError("cannot open '" + file.string() + "': check that the case and time exist");
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    char* end = nullptr;
+    const double value = token.kind == FoamToken::Kind::number ? std::strtod(token.text.c_str(), &end) : 0.0;
+    if (!end || *end != '\0')
+        throw syntaxError(token.position, what + " must be a number, found '" + token.canonical() + "'");
+    return value;
 }
 
-// The word after `keyword` (up to ';' or white space) in text, from position `from`.
-std::optional<std::string> wordAfter(const std::string& text, const std::string& keyword,
-                                     std::size_t from = 0)
+// Every patch of boundaryField is a dictionary with a type: a field cut
+// off or edited by hand fails here rather than later in OpenFOAM.
+void checkBoundaryField(const FoamDictionary& body, const std::string& file)
 {
-    std::size_t at = from;
-    while ((at = text.find(keyword, at)) != std::string::npos)
+    const FoamEntry& boundary = body.require("boundaryField", "the patches of a volScalarField, in " + file);
+    if (!boundary.dictionary)
+        throw syntaxError(boundary.position, "boundaryField must be a dictionary of patches { patch { type ...; } }");
+    for (const FoamEntry& patch : boundary.dictionary->entries)
     {
-        const bool startsWord = at == 0 || std::isspace(static_cast<unsigned char>(text[at - 1]));
-        const std::size_t end = at + keyword.size();
-        if (startsWord && end < text.size() && std::isspace(static_cast<unsigned char>(text[end])))
-        {
-            std::istringstream rest(text.substr(end, 256));
-            std::string word;
-            rest >> word;
-            if (!word.empty() && word.back() == ';')
-                word.pop_back();
-            return word;
-        }
-        at = end;
+        if (!patch.dictionary)
+            throw syntaxError(patch.position, "patch " + patch.keyword + " of boundaryField must be a dictionary "
+                                              "{ type ...; }");
+        const FoamEntry& type = patch.dictionary->require("type", "the condition of patch " + patch.keyword);
+        if (type.value.size() != 1 || type.value[0].kind != FoamToken::Kind::word)
+            throw syntaxError(type.position, "the type of patch " + patch.keyword + " must be one word");
     }
-    return std::nullopt;
 }
 
 } // namespace
 
 std::vector<double> readScalarInternalField(const fs::path& file, std::size_t cellCount)
 {
-    const std::string text = readWholeFile(file);
-    auto fail = [&](const std::string& why) -> InputError {
-        return InputError("'" + file.string() + "': " + why);
-    };
-    if (text.compare(0, 2, "\x1f\x8b") == 0)
-        throw fail("compressed fields are not read: run the case with writeCompression off");
-    const std::size_t header = text.find("FoamFile");
-    if (header == std::string::npos)
-        throw fail("no FoamFile header: not an OpenFOAM field file");
-    const bool binary = wordAfter(text, "format", header).value_or("ascii") == "binary";
-    if (binary)
-    {
-        const auto arch = wordAfter(text, "arch", header);
-        if (arch && arch->find("scalar=64") == std::string::npos)
-            throw fail("binary field written with " + *arch + "; only 64-bit scalars are read");
-    }
-    const std::size_t field = text.find("internalField", header);
-    if (field == std::string::npos)
-        throw fail("no internalField entry");
-
-    std::size_t at = field + std::strlen("internalField");
-    std::istringstream stream(text.substr(at, 512));
-    std::string kind;
-    stream >> kind;
-    if (kind == "uniform")
-    {
-        double value = 0.0;
-        if (!(stream >> value))
-            throw fail("unreadable uniform value of internalField");
-        return std::vector<double>(cellCount, value);
-    }
-    std::string type;
-    std::size_t count = 0;
-    if (kind != "nonuniform" || !(stream >> type) || type != "List<scalar>" || !(stream >> count))
-        throw fail("internalField is neither `uniform <value>` nor `nonuniform List<scalar> N (...)`");
-    if (count != cellCount)
-        throw fail("internalField has " + std::to_string(count) + " values but the mesh has "
-                   + std::to_string(cellCount) + " cells: the field belongs to another mesh");
-    at = text.find('(', field);
-    if (at == std::string::npos)
-        throw fail("internalField list has no '('");
-    ++at;
-    std::vector<double> values(count);
-    if (binary)
-    {
-        const std::size_t bytes = count * sizeof(double);
-        if (at + bytes >= text.size() || text[at + bytes] != ')')
-            throw fail("binary internalField is truncated (expected " + std::to_string(bytes)
-                       + " bytes and ')')");
-        std::memcpy(values.data(), text.data() + at, bytes);
-    }
+    const FoamFile field = readFoamFile(file);
+    if (const FoamEntry* type = field.header.find("class"); type && type->valueText() != "volScalarField")
+        throw syntaxError(type->position, "class " + type->valueText() + ": a volScalarField is expected here");
+    const FoamEntry& internal = field.body.require("internalField", "the cell values, in " + file.string());
+    const std::vector<FoamToken>& value = internal.value;
+    const std::string kind = value.empty() ? "" : value[0].text;
+    std::vector<double> values;
+    if (kind == "uniform" && value.size() == 2)
+        values.assign(cellCount, numberOf(value[1], "the uniform value of internalField"));
+    else if (kind == "nonuniform" && value.size() == 2 && value[1].kind == FoamToken::Kind::scalarList
+             && value[1].text == "scalar")
+        values = value[1].scalars;
     else
-    {
-        const char* cursor = text.data() + at;
-        for (double& value : values)
-        {
-            char* end = nullptr;
-            value = std::strtod(cursor, &end);
-            if (end == cursor)
-                throw fail("internalField list ends before its " + std::to_string(count) + " values");
-            cursor = end;
-        }
-    }
-    for (const double value : values)
-        if (!std::isfinite(value))
-            throw fail("internalField holds a non-finite value: the run that wrote it diverged");
+        throw syntaxError(internal.position, "internalField must be `uniform <value>` or `nonuniform "
+                                             "List<scalar> N (...)`, found `" + internal.valueText().substr(0, 80)
+                                             + "`");
+    if (values.size() != cellCount)
+        throw syntaxError(internal.position, "internalField has " + std::to_string(values.size())
+                                             + " values but the mesh has " + std::to_string(cellCount)
+                                             + " cells: the field belongs to another mesh");
+    for (std::size_t cell = 0; cell < values.size(); ++cell)
+        if (!std::isfinite(values[cell]))
+            throw syntaxError(internal.position, "internalField holds a non-finite value (cell "
+                                                 + std::to_string(cell) + "): the run that wrote it diverged");
+    checkBoundaryField(field.body, file.string());
     return values;
-}
-
-std::map<std::string, std::string> readFlatDictionary(const fs::path& file)
-{
-    const std::string text = readWholeFile(file);
-    std::map<std::string, std::string> entries;
-    std::istringstream lines(text);
-    std::string line;
-    int depth = 0;
-    while (std::getline(lines, line))
-    {
-        if (line.find('{') != std::string::npos)
-            ++depth;
-        if (line.find('}') != std::string::npos)
-            --depth;
-        const std::size_t semicolon = line.rfind(';');
-        if (depth != 0 || semicolon == std::string::npos || line.compare(0, 2, "//") == 0)
-            continue;
-        std::istringstream entry(line.substr(0, semicolon));
-        std::string key;
-        entry >> key;
-        std::string value;
-        std::getline(entry >> std::ws, value);
-        if (!key.empty())
-            entries[key] = value;
-    }
-    return entries;
 }
 
 VoxelisedGrid readVoxelisedGrid(const fs::path& caseDir)
@@ -153,29 +78,20 @@ VoxelisedGrid readVoxelisedGrid(const fs::path& caseDir)
     if (!fs::exists(summaryFile))
         throw InputError("'" + caseDir.string() + "' has no constant/voxeliseSummary: it is not a case "
                          "written by surface-bridge voxelise");
-    const auto summary = readFlatDictionary(summaryFile);
-    auto fail = [&](const std::string& key) -> InputError {
-        return InputError("'" + summaryFile.string() + "' has no readable entry " + key
-                          + ": it was not written by this surface-bridge voxelise");
-    };
-    const auto bounds = summary.find("bounds");
-    const auto cellSize = summary.find("cellSize");
-    if (bounds == summary.end())
-        throw fail("bounds");
-    if (cellSize == summary.end())
-        throw fail("cellSize");
+    const FoamDictionary summary = readFoamFile(summaryFile).body;
+    const std::string meaning = "written by surface-bridge voxelise";
+    const FoamEntry& bounds = summary.require("bounds", "xMin xMax yMin yMax zMin zMax, " + meaning);
+    const FoamEntry& cellSize = summary.require("cellSize", meaning);
+    const std::vector<FoamToken>& list = bounds.value;
+    if (list.size() != 8 || !list.front().isPunctuation('(') || !list.back().isPunctuation(')'))
+        throw syntaxError(bounds.position, "bounds must be (xMin xMax yMin yMax zMin zMax), found `"
+                                           + bounds.valueText() + "`");
     VoxelisedGrid grid{std::vector<double>(6), 0.0};
-    std::istringstream boundsText(bounds->second);
-    char open = 0, close = 0;
-    boundsText >> open;
-    for (double& value : grid.bounds)
-        boundsText >> value;
-    boundsText >> close;
-    if (!boundsText || open != '(' || close != ')')
-        throw fail("bounds");
-    std::istringstream cellSizeText(cellSize->second);
-    if (!(cellSizeText >> grid.cellSize) || !(grid.cellSize > 0.0))
-        throw fail("cellSize");
+    for (std::size_t i = 0; i < 6; ++i)
+        grid.bounds[i] = numberOf(list[i + 1], "bounds");
+    if (cellSize.value.size() != 1 || !((grid.cellSize = numberOf(cellSize.value[0], "cellSize")) > 0.0))
+        throw syntaxError(cellSize.position, "cellSize must be one positive number, found `"
+                                             + cellSize.valueText() + "`");
     return grid;
 }
 

@@ -26,12 +26,10 @@ print("ParaView: dem/particles.vtp has %d particles, radius %s" % (particles.Get
 raise SystemExit(0 if particles.GetNumberOfPoints() == 400 and radius.GetRange()[0] > 0 else 1)
 PY
 python3 - <<'PY'
-import sys
-entries = {}
-for line in open("cfd/constant/voxeliseSummary"):
-    words = line.rstrip(";\n").split()
-    if len(words) == 2:
-        entries[words[0]] = words[1]
+import os, sys
+sys.path.insert(0, os.path.join(os.environ["PBF_ROOT"], "workflow"))
+from pbf_study.bridge import read_dictionary
+entries = read_dictionary("cfd/constant/voxeliseSummary")
 rows = [l.split() for l in open("cfd/postProcessing/metalVolume/0/volFieldValue.dat") if not l.startswith("#")]
 integral = float(rows[-1][1])
 expected = float(entries["particleVolume"]) - float(entries["floorOverlapVolume"]) + float(entries["floorVolume"])

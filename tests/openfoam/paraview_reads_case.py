@@ -5,17 +5,17 @@ equal to the bridge's metal volume within 1e-5. The reader hands ParaView
 32-bit floats: points rounded by up to 6e-8 of coordinates up to ~1e-3 m
 move a 1e-5 m cell edge by up to ~1e-5 of itself, the bound used here (seen:
 7e-8). Run with pvpython: pvpython paraview_reads_case.py CASE."""
+import os
 import sys
 
 from paraview import servermanager
 from paraview.simple import IntegrateVariables, MergeBlocks, OpenFOAMReader
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow"))
+from pbf_study.bridge import read_dictionary  # noqa: E402
+
 case = sys.argv[1]
-summary = {}
-for line in open(case + "/constant/voxeliseSummary"):
-    words = line.rstrip(";\n").split()
-    if len(words) == 2:
-        summary[words[0]] = words[1]
+summary = read_dictionary(case + "/constant/voxeliseSummary")
 
 name = case.rstrip("/").split("/")[-1]
 # The bridge's fields are in 0/, which the reader skips unless told not to

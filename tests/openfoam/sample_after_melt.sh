@@ -49,10 +49,11 @@ fi
 "$bridge" sample --case cfd --out solid > solid.log || { cat solid.log; exit 1; }
 grep -E "^  (time|metalVolume|solidVolume|poreVolume|meanHeight|Sa|Sq|Sz|stlTriangles) " solid.log
 
-python3 - solid/summary cfd/constant/voxeliseSummary "$status" <<'PY'
-import re, sys
+python3 - solid/summary cfd/constant/voxeliseSummary "$status" "$bridge" <<'PY'
+import json, subprocess, sys
 summary = dict(l.split(None, 1) for l in open(sys.argv[1]).read().splitlines())
-voxelised = float(re.search(r"^metalVolume\s+(\S+);", open(sys.argv[2]).read(), re.M).group(1))
+voxelised = float(json.loads(subprocess.run([sys.argv[4], "foam-dictionary", "--file", sys.argv[2]], check=True,
+                                            capture_output=True, text=True).stdout)["metalVolume"])
 status = int(sys.argv[3])
 def check(ok, what):
     global status

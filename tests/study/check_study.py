@@ -31,6 +31,9 @@ import glob
 import os
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow"))
+from pbf_study.bridge import read_dictionary  # noqa: E402
+
 
 def spheres(dump):
     with open(dump) as file:
@@ -87,9 +90,7 @@ def main(study, layers):
     for row in rows:
         k = int(row["layer"])
         layer = os.path.join(study, "layer-%02d" % k)
-        summary = dict(line.strip().rstrip(";").split(None, 1) for line in
-                       open(os.path.join(layer, "cfd", "constant", "voxeliseSummary"))
-                       if line.strip() and line.split()[0] in ("bounds",))
+        summary = read_dictionary(os.path.join(layer, "cfd", "constant", "voxeliseSummary"))
         bounds = [float(v) for v in summary["bounds"].strip("()").split()]
         inside = window_volume(spheres(os.path.join(layer, "dem", "particles.dump")), bounds[1],
                                float(row["platformHeight_m"]) if k == 1 else None, bounds[5])

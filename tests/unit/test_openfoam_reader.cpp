@@ -13,10 +13,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void writeText(const fs::path& file, const std::string& text)
+fs::path writeText(const fs::path& file, const std::string& text)
 {
     fs::create_directories(file.parent_path());
     std::ofstream(file, std::ios::binary) << text;
+    return file;
 }
 
 // The header and list as OpenFOAM writes a binary volScalarField.
@@ -119,15 +120,97 @@ TEST(OpenFoamReader, GridOfAVoxelisedCase)
     EXPECT_THROW(readVoxelisedGrid(dir.path()), InputError);
 }
 
-TEST(OpenFoamReader, FlatDictionaryEntries)
+TEST(OpenFoamReader, AFieldWithMisleadingCommentsIsReadCorrectly)
 {
     TemporaryDirectory dir;
-    writeText(dir.path() / "summary", "FoamFile\n{\n    version 2.0;\n    object summary;\n}\n"
-                                      "// comment;\nbounds          (0 1e-3 0 2e-4 -1e-4 1e-4);\n"
-                                      "dumpFile        \"/a b/c.dump\";\ncellSize 1e-05;\n");
-    const auto entries = readFlatDictionary(dir.path() / "summary");
-    EXPECT_EQ(entries.at("bounds"), "(0 1e-3 0 2e-4 -1e-4 1e-4)");
-    EXPECT_EQ(entries.at("dumpFile"), "\"/a b/c.dump\"");
-    EXPECT_EQ(entries.at("cellSize"), "1e-05");
-    EXPECT_EQ(entries.count("version"), 0u);
+    writeText(dir.path() / "T",
+              "FoamFile\n{\n    format ascii;\n    class volScalarField;\n    object T; // internalField uniform 6;\n}\n"
+              "// internalField uniform 7;\n/* internalField nonuniform List<scalar> 3(9 9 9);\n*/\n"
+              "dimensions [0 0 0 1 0 0 0];\n"
+              "internalField   nonuniform List<scalar> 3 // internalField uniform 8;\n(\n298 /* 1000 */ 300.5\n301\n);\n"
+              "boundaryField\n{\n    // internalField uniform 9;\n    zMin { type fixedValue; value uniform 298; }\n"
+              "    yMin { type cyclic; }\n}\n");
+    EXPECT_EQ(readScalarInternalField(dir.path() / "T", 3), (std::vector<double>{298, 300.5, 301}));
+}
+
+TEST(OpenFoamReader, BinaryFieldWithEveryKindOfPatch)
+{
+    // The patches of the fields meltPoolFoam writes for the studies, in the
+    // layout OpenFOAM's binary writer uses (Field::writeEntry, writeList):
+    // a list of size 0 is its size alone, any other "N\n(" bytes ")".
+    auto list = [](const std::string& type, const std::vector<double>& values) {
+        const std::size_t components = type == "vector" ? 3 : 1;
+        std::string text = "nonuniform List<" + type + "> \n" + std::to_string(values.size() / components) + "\n";
+        if (!values.empty())
+            text += "(" + std::string(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(double))
+                  + ")";
+        return text;
+    };
+    const std::vector<double> cells{0.0, 1.0, 1e-300, 0.5, 10.0 / 3.0, 41.0};   // '\n' and ')' bytes too
+    const std::string text =
+        "FoamFile\n{\n    version 2.0;\n    format binary;\n    arch \"LSB;label=32;scalar=64\";\n"
+        "    class volScalarField;\n    location \"0.001\";\n    object liquidFraction;\n}\n"
+        "dimensions [0 0 0 0 0 0 0];\n\ninternalField   " + list("scalar", cells) + ";\n\n"
+        "boundaryField\n{\n"
+        "    xMin { type calculated; value " + list("scalar", {0.25, 0.75}) + "; }\n"
+        "    xMax { type zeroGradient; }\n"
+        "    yMin { type cyclic; }\n    yMax { type cyclic; }\n"
+        "    zMin { type fixedValue; value uniform 298; }\n"
+        "    zMax { type inletOutlet; inletValue uniform 0; value " + list("scalar", {}) + "; }\n"
+        "    lid { type fixedFluxPressure; gradient " + list("scalar", {1.0, 2.0}) + "; value uniform 0; }\n"
+        "    wall { type noSlip; velocity " + list("vector", {1, 2, 3, 4, 5, 6}) + "; }\n"
+        "}\n";
+    TemporaryDirectory dir;
+    writeText(dir.path() / "liquidFraction", text);
+    EXPECT_EQ(readScalarInternalField(dir.path() / "liquidFraction", cells.size()), cells);
+
+    // The same field with a patch cut off, and with a list one value short.
+    writeText(dir.path() / "cut", text.substr(0, text.find("zMin")));
+    EXPECT_THROW(readScalarInternalField(dir.path() / "cut", cells.size()), InputError);
+    std::string shortList = text;
+    shortList.replace(shortList.find("\n6\n"), 3, "\n5\n");
+    writeText(dir.path() / "short", shortList);
+    try
+    {
+        readScalarInternalField(dir.path() / "short", cells.size());
+        FAIL() << "a binary list with a wrong size was read";
+    }
+    catch (const InputError& error)
+    {
+        EXPECT_NE(std::string(error.what()).find((dir.path() / "short").string() + ":13: "), std::string::npos)
+            << error.what();
+    }
+}
+
+TEST(OpenFoamReader, FieldsThatAreNotOneValuePerCellAreRefused)
+{
+    TemporaryDirectory dir;
+    const std::string head = "FoamFile { format ascii; class volScalarField; object T; }\n";
+    const std::string patches = "boundaryField { zMin { type zeroGradient; } }\n";
+    auto refused = [&](const std::string& name, const std::string& body, const std::string& what) {
+        writeText(dir.path() / name, head + body);
+        try
+        {
+            readScalarInternalField(dir.path() / name, 3);
+            ADD_FAILURE() << name << " was read";
+        }
+        catch (const InputError& error)
+        {
+            EXPECT_NE(std::string(error.what()).find((dir.path() / name).string() + ":"), std::string::npos)
+                << error.what();
+            EXPECT_NE(std::string(error.what()).find(what), std::string::npos) << error.what();
+        }
+    };
+    refused("vector", "internalField uniform (0 0 0);\n" + patches, "must be `uniform <value>`");
+    refused("size", "internalField nonuniform List<scalar> 2(1 2);\n" + patches, "has 2 values but the mesh has 3");
+    refused("missing", "dimensions [0 0 0 1 0 0 0];\n" + patches, "no entry internalField");
+    refused("patches", "internalField uniform 1;\n", "no entry boundaryField");
+    refused("patch", "internalField uniform 1;\nboundaryField { zMin zeroGradient; }\n", "must be a dictionary");
+    refused("type", "internalField uniform 1;\nboundaryField { zMin { value uniform 1; } }\n", "no entry type");
+    writeText(dir.path() / "U", "FoamFile { format ascii; class volVectorField; object U; }\n"
+                                "internalField uniform (0 0 0);\n" + patches);
+    EXPECT_THROW(readScalarInternalField(dir.path() / "U", 3), InputError);
+    EXPECT_EQ(readScalarInternalField(writeText(dir.path() / "uniform", head + "internalField uniform 2.5;\n" + patches),
+                                      3),
+              std::vector<double>(3, 2.5));
 }

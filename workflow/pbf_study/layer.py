@@ -9,21 +9,14 @@ import math
 import os
 import shutil
 
+from .bridge import executable as bridge, read_dictionary
 from .geometry import number
 from .staging import StageError, clock, remove, run
-from .study_dict import read_entries
 
 STAGES = ("floor", "dem", "bed", "cfd", "sample")
 RESUMABLE = ("cfd",)   # a melt killed after a write continues from that time
 PREPARED = "prepared"  # in cfd.tmp once the case is set up: its end time
 SOLVED = "solved"      # in cfd.tmp once the melt has run to its end (and been reconstructed)
-
-
-def bridge():
-    build = os.environ.get("PBF_BUILD_DIR")
-    if not build:
-        raise StageError("PBF_BUILD_DIR is not set: source etc/bashrc first")
-    return os.path.join(build, "surface-bridge", "surface-bridge")
 
 
 def primes_from(start):
@@ -34,14 +27,16 @@ def primes_from(start):
         candidate += 1
 
 
-def read_key_values(file):
-    """`key value` lines (a bridge summary), values as text."""
+def read_summary(file):
+    """The `key value` lines of a bridge verb's summary (not an OpenFOAM file), values as text."""
     values = {}
     with open(file) as lines:
-        for line in lines:
-            parts = line.strip().rstrip(";").split(None, 1)
-            if len(parts) == 2 and not parts[0].startswith(("//", "#")):
-                values[parts[0]] = parts[1]
+        for line_number, line in enumerate(lines, 1):
+            parts = line.split(None, 1)
+            if len(parts) != 2:
+                raise StageError("%s:%d: expected `key value`, found '%s': the summary is damaged; remove "
+                                 "the stage's directory and rerun Allrun" % (file, line_number, line.rstrip()))
+            values[parts[0]] = parts[1].rstrip("\n")
     return values
 
 
@@ -205,7 +200,7 @@ class Layer:
         set_entry("constant/transportProperties", "gas", '{ #include "%s" }' % s["gas"])
         set_entry("constant/heatSourceProperties", "absorptivity", str(laser["absorptivity"]))
         # The radius belongs to the template's laser model, whichever it is.
-        heat_source = read_entries(os.path.join(tmp, "constant", "heatSourceProperties")).get("heatSource")
+        heat_source = read_dictionary(os.path.join(tmp, "constant", "heatSourceProperties")).get("heatSource")
         if not heat_source:
             raise StageError("%s/constant/heatSourceProperties (cfdTemplate): no entry heatSource" % template)
         set_entry("constant/heatSourceProperties", heat_source + "Coeffs/radius", str(laser["radius"]))
@@ -297,7 +292,7 @@ class Layer:
         check_stl(os.path.join(tmp, "floor.stl"))
 
     def surface(self):
-        return read_key_values(self.path("sample", "summary"))
+        return read_summary(self.path("sample", "summary"))
 
 
 def time_directories(case):

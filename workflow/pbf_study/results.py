@@ -4,8 +4,9 @@ import csv
 import glob
 import os
 
+from .bridge import read_dictionary
 from .geometry import number
-from .layer import STAGES, read_key_values
+from .layer import STAGES
 from .staging import recorded_times, remove
 
 LAYER_COLUMNS = [
@@ -34,7 +35,7 @@ def _csv_rows(pattern):
 
 def layer_row(layer):
     bed = layer.bed_metrics()
-    voxelised = read_key_values(layer.path("cfd", "constant", "voxeliseSummary"))
+    voxelised = read_dictionary(layer.path("cfd", "constant", "voxeliseSummary"))
     volume_in, volume_out = layer.metal_volumes()
     surface = layer.surface()
     dispersion = _csv_rows(layer.path("cfd", "postProcessing", "metalDispersion", "*", "metalDispersion.csv"))

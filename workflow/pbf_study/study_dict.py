@@ -1,15 +1,18 @@
 """The parameters of a study: <study>/system/studyDict.
 
-OpenFOAM's foamDictionary reads the file (so #include, $macros and comments
-work as in any OpenFOAM dictionary); this module checks every entry against
+The bridge's reader of OpenFOAM files reads it (bridge.read_dictionary):
+comments, #include, $name of an enclosing entry, and sub-dictionaries
+given again merging with the included ones, as in OpenFOAM, with every
+number exactly as written; this module checks every entry against
 SCHEMA: a missing, unknown or malformed entry is an error that names the
 entry, says what it means, and for a mistyped keyword suggests the
 intended one.
 """
 import difflib
 import os
-import re
-import subprocess
+
+from .bridge import read_dictionary
+from .staging import StageError
 
 
 class StudyDictError(Exception):
@@ -98,40 +101,6 @@ SCHEMA = {
     },
 }
 
-_TOKEN = re.compile(r'"[^"]*"|[{};]|[^\s{};"]+')
-
-
-def _parse(tokens, position, scope):
-    """Entries of a dictionary from the canonical output of foamDictionary -expand."""
-    entries = {}
-    while position < len(tokens) and tokens[position] != "}":
-        key = tokens[position]
-        if position + 1 < len(tokens) and tokens[position + 1] == "{":
-            entries[key], position = _parse(tokens, position + 2, scope + key + "/")
-            position += 1
-            continue
-        end = tokens.index(";", position)
-        entries[key] = " ".join(tokens[position + 1:end])
-        position = end + 1
-    return entries, position
-
-
-def read_entries(file):
-    """The entries of an OpenFOAM dictionary file, as nested dicts of strings."""
-    try:
-        expanded = subprocess.run(["foamDictionary", "-expand", file], check=True,
-                                  capture_output=True, text=True).stdout
-    except FileNotFoundError:
-        raise StudyDictError("foamDictionary not found: source etc/bashrc first")
-    except subprocess.CalledProcessError as error:
-        raise StudyDictError("%s: OpenFOAM cannot read it:\n%s" % (file, error.stderr.strip() or error.stdout[-2000:]))
-    body = "\n".join(line for line in expanded.splitlines()
-                     if not line.lstrip().startswith(("/*", "|", "\\*", "//", "\\\\")))
-    entries, _ = _parse(_TOKEN.findall(body), 0, "")
-    entries.pop("FoamFile", None)
-    return entries
-
-
 def _check(entries, schema, file, scope=""):
     values = {}
     for key in entries:
@@ -165,4 +134,8 @@ def read_study_dict(file):
     """Checked parameters of a study as nested dicts."""
     if not os.path.isfile(file):
         raise StudyDictError("%s does not exist: a study directory needs system/studyDict" % file)
-    return _check(read_entries(file), SCHEMA, file)
+    try:
+        entries = read_dictionary(file)
+    except StageError as error:
+        raise StudyDictError(str(error))
+    return _check(entries, SCHEMA, file)

@@ -1,22 +1,19 @@
 // Reads back what an OpenFOAM run leaves in a case the bridge wrote: the
 // internal field of a volScalarField (as OpenFOAM writes it: ascii or
-// binary, uniform or nonuniform), the flat `key value;` dictionaries the
-// bridge writes (constant/voxeliseSummary) and the case's time directories.
+// binary, uniform or nonuniform), the grid in constant/voxeliseSummary, and
+// the case's time directories. The files are read by readFoamFile
+// (foam_dictionary.hpp); every error names the file and line.
 #pragma once
 
 #include <filesystem>
-#include <map>
 #include <string>
 #include <vector>
 
 namespace surface_bridge {
 
-// One value per cell; throws InputError naming the file unless it holds
-// exactly cellCount values.
+// One value per cell; throws InputError naming the file and line unless it
+// holds exactly cellCount finite values and a boundaryField of patches.
 std::vector<double> readScalarInternalField(const std::filesystem::path& file, std::size_t cellCount);
-
-// The top-level `key value;` entries of a dictionary without sub-dictionaries.
-std::map<std::string, std::string> readFlatDictionary(const std::filesystem::path& file);
 
 // The grid of a case surface-bridge voxelise wrote, as its
 // constant/voxeliseSummary records it; throws InputError naming the file if

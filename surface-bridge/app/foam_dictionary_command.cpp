@@ -1,0 +1,72 @@
+#include "commands.hpp"
+
+#include "surface_bridge/foam_dictionary.hpp"
+
+#include <cstdio>
+
+namespace surface_bridge {
+namespace {
+
+const char* const help =
+    "usage: surface-bridge foam-dictionary --file FILE\n"
+    "Reads an OpenFOAM dictionary or field as the bridge reads every OpenFOAM file\n"
+    "(comments, #include and #includeIfPresent, $name of an enclosing entry, repeated\n"
+    "sub-dictionaries merged, ascii and binary lists) and prints its entries, without\n"
+    "the FoamFile header, as one JSON object: a sub-dictionary as an object, any other\n"
+    "entry as the string of its tokens as OpenFOAM writes them (numbers as written,\n"
+    "lists of scalars at full precision), separated by single spaces. The workflow's\n"
+    "Python reads OpenFOAM files through this verb.\n"
+    "Errors (exit 1): the file and line, and what is wrong or not read there.\n";
+
+std::string jsonString(const std::string& text)
+{
+    std::string quoted = "\"";
+    for (const char c : text)
+    {
+        if (c == '"' || c == '\\')
+            quoted += std::string("\\") + c;
+        else if (static_cast<unsigned char>(c) < 0x20)
+        {
+            char escape[8];
+            std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(c));
+            quoted += escape;
+        }
+        else
+            quoted += c;
+    }
+    return quoted + '"';
+}
+
+void writeJson(const FoamDictionary& dictionary, std::ostream& out, int indent)
+{
+    const std::string pad(2 * indent + 2, ' ');
+    out << '{';
+    for (std::size_t i = 0; i < dictionary.entries.size(); ++i)
+    {
+        const FoamEntry& entry = dictionary.entries[i];
+        out << (i ? ",\n" : "\n") << pad << jsonString(entry.keyword) << ": ";
+        if (entry.dictionary)
+            writeJson(*entry.dictionary, out, indent + 1);
+        else
+            out << jsonString(entry.valueText());
+    }
+    out << (dictionary.entries.empty() ? "" : "\n" + std::string(2 * indent, ' ')) << '}';
+}
+
+} // namespace
+
+int runFoamDictionary(Arguments arguments, std::ostream& out)
+{
+    if (arguments.flag("--help"))
+    {
+        out << help;
+        return 0;
+    }
+    const std::string file = arguments.requiredText("--file");
+    arguments.rejectUnknown();
+    writeJson(readFoamFile(file).body, out, 0);
+    out << '\n';
+    return 0;
+}
+
+} // namespace surface_bridge

@@ -1,0 +1,36 @@
+"""surface-bridge, the C++ tool between LIGGGHTS and OpenFOAM, and the
+OpenFOAM files the workflow reads through it: the bridge and the workflow
+share one reader of OpenFOAM's grammar (surface-bridge's foam_dictionary),
+so that no file is read two ways."""
+import json
+import os
+import subprocess
+
+from .staging import StageError
+
+
+def executable():
+    build = os.environ.get("PBF_BUILD_DIR")
+    if not build:
+        raise StageError("PBF_BUILD_DIR is not set: source etc/bashrc first")
+    return os.path.join(build, "surface-bridge", "surface-bridge")
+
+
+def read_dictionary(file):
+    """The entries of an OpenFOAM dictionary or field (without its FoamFile
+    header) as nested dicts: a sub-dictionary as a dict, any other entry as
+    the text of its tokens separated by spaces, numbers as written.
+
+    Comments, #include, $name of an enclosing entry and repeated
+    sub-dictionaries (merged) are read as OpenFOAM reads them; what the
+    reader does not evaluate (#calc, #eval, regular-expression keywords) is
+    a StageError naming the file and line, as is malformed input."""
+    bridge = executable()
+    try:
+        result = subprocess.run([bridge, "foam-dictionary", "--file", file], capture_output=True, text=True)
+    except FileNotFoundError:
+        raise StageError("%s not found: build the project (etc/build)" % bridge)
+    if result.returncode != 0:
+        raise StageError(result.stderr.strip().replace("surface-bridge foam-dictionary: error: ", "")
+                         or "surface-bridge foam-dictionary exited with %d on %s" % (result.returncode, file))
+    return json.loads(result.stdout)
