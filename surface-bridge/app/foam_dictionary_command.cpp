@@ -44,7 +44,9 @@ void writeJson(const FoamDictionary& dictionary, std::ostream& out, int indent)
     for (std::size_t i = 0; i < dictionary.entries.size(); ++i)
     {
         const FoamEntry& entry = dictionary.entries[i];
-        out << (i ? ",\n" : "\n") << pad << jsonString(entry.keyword) << ": ";
+        // A pattern keeps its quotes: "\"(yMin|yMax)\"".
+        out << (i ? ",\n" : "\n") << pad
+            << jsonString(entry.isPattern ? "\"" + entry.keyword + "\"" : entry.keyword) << ": ";
         if (entry.dictionary)
             writeJson(*entry.dictionary, out, indent + 1);
         else

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cstdlib>
+#include <regex>
 
 namespace surface_bridge {
 namespace fs = std::filesystem;
@@ -9,8 +10,11 @@ namespace fs = std::filesystem;
 const FoamEntry* FoamDictionary::find(const std::string& keyword) const
 {
     for (const FoamEntry& entry : entries)
-        if (entry.keyword == keyword)
+        if (!entry.isPattern && entry.keyword == keyword)
             return &entry;
+    for (auto entry = entries.rbegin(); entry != entries.rend(); ++entry)
+        if (entry->isPattern && std::regex_match(keyword, std::regex(entry->keyword, std::regex::extended)))
+            return &*entry;
     return nullptr;
 }
 
@@ -43,7 +47,7 @@ void addEntry(FoamDictionary& dictionary, FoamEntry entry)
 {
     for (FoamEntry& existing : dictionary.entries)
     {
-        if (existing.keyword != entry.keyword)
+        if (existing.keyword != entry.keyword || existing.isPattern != entry.isPattern)
             continue;
         if (existing.dictionary && entry.dictionary)
             for (FoamEntry& inner : entry.dictionary->entries)
@@ -81,7 +85,10 @@ std::string expandEnvironment(const std::string& text, const SourcePosition& pos
         const char* value = name.empty() ? nullptr : std::getenv(name.c_str());
         if (!value)
             throw syntaxError(position, "the path \"" + text + "\" names the environment variable $" + name
-                                        + ", which is not set (source etc/bashrc?)");
+                                        + ", which is not set here"
+                                        + (name == "FOAM_CASE" ? " (OpenFOAM sets it for the case it runs on): "
+                                                                 "write the path relative to this file"
+                                                               : " (source etc/bashrc?)"));
         result += value;
         at = end + (text[at + 1] == '{' ? 1 : 0);
     }
@@ -117,17 +124,24 @@ public:
     {
         if (first.kind == FoamToken::Kind::word && first.text[0] == '#')
             return readDirective(first, into, scopes);
-        if (first.kind == FoamToken::Kind::string)
-            throw syntaxError(first.position, "the keyword \"" + first.text + "\" is quoted: OpenFOAM takes it "
-                                              "as a regular expression, which surface-bridge does not match; "
-                                              "write the keyword itself");
         if (first.kind == FoamToken::Kind::variable)
             throw syntaxError(first.position, "$" + first.text + " in place of an entry (copying a dictionary's "
                                               "entries) is not read by surface-bridge: write the entries");
-        if (first.kind != FoamToken::Kind::word)
+        if (first.kind != FoamToken::Kind::word && first.kind != FoamToken::Kind::string)
             throw syntaxError(first.position, "expected a keyword, found '" + first.canonical() + "'");
+        const bool isPattern = first.kind == FoamToken::Kind::string;
+        if (isPattern)
+            try
+            {
+                std::regex(first.text, std::regex::extended);
+            }
+            catch (const std::regex_error& error)
+            {
+                throw syntaxError(first.position, "the quoted keyword \"" + first.text + "\" is not a valid "
+                                                  "regular expression (" + error.what() + ")");
+            }
 
-        FoamEntry entry{first.text, first.position, {}, std::nullopt};
+        FoamEntry entry{first.text, isPattern, first.position, {}, std::nullopt};
         const auto second = tokens_.next();
         if (second && second->isPunctuation('{'))
         {

@@ -162,8 +162,8 @@ TEST(FoamDictionary, WhatItDoesNotEvaluateIsRefusedWithItsLine)
     expectRefused(writeText(dir.path() / "remove", header + "#remove a\n"), 8, "#remove");
     expectRefused(writeText(dir.path() / "code", header + "a #codeStream\n{\n code #{ os << 1; #};\n};\n"), 8,
                   "#codeStream");
-    expectRefused(writeText(dir.path() / "regex", header + "\"(yMin|yMax)\" { type cyclic; }\n"), 8,
-                  "regular expression");
+    expectRefused(writeText(dir.path() / "regex", header + "\"(yMin|yMax\" { type cyclic; }\n"), 8,
+                  "not a valid regular expression");
 }
 
 TEST(FoamDictionary, MalformedInputNamesTheLine)
@@ -200,4 +200,20 @@ TEST(FoamDictionary, ScalarListsAsciiAndUniform)
     EXPECT_EQ(body.find("c")->value.at(0).kind, FoamToken::Kind::scalarList);
     EXPECT_EQ(value(body, "v"), "List<vector> 2 ( ( 1 2 3 ) ( 4 5 6 ) )");
     EXPECT_EQ(value(body, "a"), "List<scalar> 3(1 -0.0025 0.5)");
+}
+
+TEST(FoamDictionary, QuotedKeywordsArePatternsAfterTheKeywordsThemselves)
+{
+    TemporaryDirectory dir;
+    const fs::path file = writeText(dir.path() / "U",
+        header + "boundaryField\n{\n    \".*\" { type noSlip; }\n    \"(yMin|yMax)\" { type cyclic; }\n"
+                 "    zMax { type slip; }\n    \"z.*\" { type fixedValue; }\n}\n");
+    const FoamFile read = readFoamFile(file);
+    const FoamDictionary& patches = *read.body.find("boundaryField")->dictionary;
+    auto type = [&](const std::string& patch) { return value(*patches.find(patch)->dictionary, "type"); };
+    EXPECT_EQ(type("yMin"), "cyclic");
+    EXPECT_EQ(type("zMax"), "slip");         // the keyword itself before any pattern
+    EXPECT_EQ(type("zMin"), "fixedValue");   // the last pattern that matches
+    EXPECT_EQ(type("xMin"), "noSlip");
+    EXPECT_TRUE(patches.entries[0].isPattern);
 }

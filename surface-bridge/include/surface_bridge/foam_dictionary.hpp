@@ -6,10 +6,12 @@
 //     the nearest enclosing one that has it,
 //   - a repeated keyword replacing the earlier entry, and a repeated
 //     sub-dictionary merging into it (OpenFOAM's default),
+//   - "quoted" keywords as regular expressions: find() takes an entry of
+//     the keyword itself first, then the last pattern that matches it,
 //   - the header's `format binary` (and `arch`) for the lists after it.
 // Everything else OpenFOAM can evaluate (#calc, #eval, #codeStream, #ifeq,
-// regular-expression keywords, scoped $a/b) is refused with an InputError
-// naming the file and line, never read approximately.
+// scoped $a/b) is refused with an InputError naming the file and line,
+// never read approximately.
 #pragma once
 
 #include "surface_bridge/foam_tokens.hpp"
@@ -28,6 +30,7 @@ struct FoamDictionary
     std::vector<FoamEntry> entries;   // in the order of the file
     SourcePosition position;          // where it starts
 
+    // The entry named keyword, else the last pattern entry that matches it.
     const FoamEntry* find(const std::string& keyword) const;
     // The entry, or an InputError naming this dictionary's place and `meaning`.
     const FoamEntry& require(const std::string& keyword, const std::string& meaning) const;
@@ -36,6 +39,7 @@ struct FoamDictionary
 struct FoamEntry
 {
     std::string keyword;
+    bool isPattern = false;   // the keyword was quoted: a regular expression
     SourcePosition position;
     std::vector<FoamToken> value;               // a primitive entry, without its ';'
     std::optional<FoamDictionary> dictionary;   // or a sub-dictionary
