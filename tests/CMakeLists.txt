@@ -33,11 +33,14 @@ add_test(NAME bridge.sample_bad_input
 # The reader of OpenFOAM files on binary fields that OpenFOAM wrote (foamFormatConvert).
 add_test(NAME bridge.read_fields_openfoam_wrote
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/read_fields_openfoam_wrote.sh $<TARGET_FILE:surface-bridge>)
+# ... and on every dictionary of the cases, against OpenFOAM's foamDictionary -expand.
+add_test(NAME bridge.reader_agrees_with_openfoam
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/reader_agrees_with_openfoam.sh $<TARGET_FILE:surface-bridge>)
 # sample on a real melt: meltPoolFoam melts one track over voxelised particles (~40 s).
 add_test(NAME bridge.sample_after_melt
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/sample_after_melt.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:surface-bridge>)
 set_tests_properties(bridge.voxelise_volume_integral bridge.sample_known_surface bridge.sample_bad_input
-    bridge.sample_after_melt bridge.read_fields_openfoam_wrote PROPERTIES LABELS openfoam TIMEOUT 300)
+    bridge.sample_after_melt bridge.read_fields_openfoam_wrote bridge.reader_agrees_with_openfoam PROPERTIES LABELS openfoam TIMEOUT 300)
 set_tests_properties(bridge.voxelise_bad_input PROPERTIES LABELS bridge TIMEOUT 120)
 # All the surface physics on one rank and decomposed on two: same melt pools.
 add_test(NAME solver.decomposed_melt
