@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <iterator>
+#include <sstream>
 
 namespace surface_bridge {
 namespace fs = std::filesystem;
@@ -111,7 +111,9 @@ FoamTokenizer::FoamTokenizer(const fs::path& file) : file_(std::make_shared<cons
     std::ifstream in(file, std::ios::binary);
     if (!in)
         throw InputError("cannot open '" + file.string() + "': check that the file exists and is readable");
-    text_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    std::ostringstream contents;
+    contents << in.rdbuf();
+    text_ = std::move(contents).str();
     if (in.bad())
         throw InputError("cannot read '" + file.string() + "'");
     if (text_.compare(0, 2, "\x1f\x8b") == 0)
@@ -238,10 +240,11 @@ FoamToken FoamTokenizer::readWord()
     {
         if (text_[at_] == '(')
             ++depth;
-        else if (text_[at_] == ')' && depth-- == 0)
+        else if (text_[at_] == ')')
         {
-            depth = 0;
-            break;
+            if (depth == 0)
+                break;   // the ')' closes a list the word is in
+            --depth;
         }
     }
     if (depth > 0)
