@@ -3,7 +3,8 @@
 # non-zero exit and a message naming the entry or file and the stage, and
 # leave every finished stage as it was.
 #   - studyDict: a mistyped entry (with the suggestion), a missing entry, a
-#     value of the wrong kind, a layer thickness that is not whole cells;
+#     value of the wrong kind, a layer thickness that is not whole cells, a
+#     #calc (refused by file and line);
 #   - between stages: a corrupt floor STL before raking, a truncated
 #     particle dump before the bed metrics.
 set -euo pipefail
@@ -41,6 +42,9 @@ study wrong-kind 's/^layers          2;/layers          two;/'
 expect_failure wrong-kind "entry layers = 'two'" "positive whole number"
 study thickness 's/^layerThickness  60e-6;/layerThickness  65e-6;/'
 expect_failure thickness "layerThickness = 6.5e-05 m is not a whole number of cells"
+# What OpenFOAM would evaluate and the reader does not: refused at its line.
+study calc 's/^layers          2;/layers          #calc "1 + 1";/'
+expect_failure calc "system/studyDict:$(grep -n '^layers ' "$root/cases/two-layer-study/system/studyDict" | cut -d: -f1): #calc in the value of layers"
 
 # A corrupt floor before raking: the dem stage refuses it and keeps it.
 study corrupt-floor 's/^layers          2;/layers          1;/'
