@@ -142,14 +142,14 @@ public:
             }
 
         FoamEntry entry{first.text, isPattern, first.position, {}, std::nullopt};
-        const auto second = tokens_.next();
+        auto second = tokens_.next();
         if (second && second->isPunctuation('{'))
         {
             entry.dictionary = FoamDictionary{{}, second->position};
             readEntries(*entry.dictionary, scopes, true);
         }
         else
-            entry.value = readValue(entry, second, scopes);
+            entry.value = readValue(entry, std::move(second), scopes);
         addEntry(into, std::move(entry));
     }
 

@@ -45,6 +45,8 @@ void checkBoundaryField(const FoamDictionary& body, const std::string& file)
 std::vector<double> readScalarInternalField(const fs::path& file, std::size_t cellCount)
 {
     const FoamFile field = readFoamFile(file);
+    if (field.header.entries.empty())
+        throw InputError("'" + file.string() + "' has no FoamFile header: it is not a field OpenFOAM wrote");
     if (const FoamEntry* type = field.header.find("class"); type && type->valueText() != "volScalarField")
         throw syntaxError(type->position, "class " + type->valueText() + ": a volScalarField is expected here");
     const FoamEntry& internal = field.body.require("internalField", "the cell values, in " + file.string());
