@@ -84,7 +84,7 @@ for pattern in ("cases/*/system/*", "cases/*/constant/*", "cases/*/0.orig/*",
                 "cases/verification/*/system/*", "cases/verification/*/constant/*",
                 "cases/verification/*/0.orig/*", "openfoam-solver/materials/*"):
     files += sorted(f for f in glob.glob(os.path.join(root, pattern))
-                    if os.path.isfile(f) and b"FoamFile" in open(f, "rb").read(4096))
+                    if os.path.isfile(f) and not f.endswith(".md") and b"FoamFile" in open(f, "rb").read(4096))
 compared, refused, failures = 0, [], 0
 for file in files:
     name = os.path.relpath(file, root) if file.startswith(root) else os.path.relpath(file, work)
