@@ -118,6 +118,13 @@ TEST(OpenFoamReader, GridOfAVoxelisedCase)
     EXPECT_EQ(grid.cellSize, 5e-06);
     writeText(dir.path() / "constant" / "voxeliseSummary", "bounds (0 3e-4 0 1.5e-4);\ncellSize 5e-06;\n");
     EXPECT_THROW(readVoxelisedGrid(dir.path()), InputError);
+    // Hand-edited: the entries in comments and a sub-dictionary are not the grid's.
+    writeText(dir.path() / "constant" / "voxeliseSummary",
+              "FoamFile { object voxeliseSummary; }\n// bounds (0 1 0 1 0 1); {\nnote { cellSize 1; }\n"
+              "/* cellSize 2;\n} */ bounds (0 3e-4 0 1.5e-4 -2e-05 1e-4);\ncellSize 5e-06; // was 1e-05\n");
+    const VoxelisedGrid edited = readVoxelisedGrid(dir.path());
+    EXPECT_EQ(edited.bounds, (std::vector<double>{0, 3e-4, 0, 1.5e-4, -2e-05, 1e-4}));
+    EXPECT_EQ(edited.cellSize, 5e-06);
 }
 
 TEST(OpenFoamReader, AFieldWithMisleadingCommentsIsReadCorrectly)
