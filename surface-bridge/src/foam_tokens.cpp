@@ -2,7 +2,6 @@
 
 #include <array>
 #include <charconv>
-#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -113,7 +112,7 @@ FoamTokenizer::FoamTokenizer(const fs::path& file) : file_(std::make_shared<cons
         throw InputError("cannot open '" + file.string() + "': check that the file exists and is readable");
     std::ostringstream contents;
     contents << in.rdbuf();
-    text_ = std::move(contents).str();
+    text_ = contents.str();
     if (in.bad())
         throw InputError("cannot read '" + file.string() + "'");
     if (text_.compare(0, 2, "\x1f\x8b") == 0)
