@@ -14,8 +14,9 @@ const char* const help =
     "sub-dictionaries merged, ascii and binary lists) and prints its entries, without\n"
     "the FoamFile header, as one JSON object: a sub-dictionary as an object, any other\n"
     "entry as the string of its tokens as OpenFOAM writes them (numbers as written,\n"
-    "lists of scalars at full precision), separated by single spaces. The workflow's\n"
-    "Python reads OpenFOAM files through this verb.\n"
+    "lists of scalars at full precision), separated by single spaces; a quoted\n"
+    "(regular-expression) keyword keeps its quotes. The workflow's Python reads\n"
+    "OpenFOAM files through this verb.\n"
     "Errors (exit 1): the file and line, and what is wrong or not read there.\n";
 
 std::string jsonString(const std::string& text)
