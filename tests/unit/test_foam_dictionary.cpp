@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <functional>
 
 using namespace surface_bridge;
 namespace fs = std::filesystem;
