@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 
 using namespace surface_bridge;
 namespace fs = std::filesystem;
@@ -153,7 +154,9 @@ TEST(OpenFoamReader, BinaryFieldWithEveryKindOfPatch)
                   + ")";
         return text;
     };
-    const std::vector<double> cells{0.0, 1.0, 1e-300, 0.5, 10.0 / 3.0, 41.0};   // '\n' and ')' bytes too
+    // 10/3 holds a '\n' byte, 1 + 40 and 41 ulp a '(' and a ')' byte.
+    const double ulp = std::numeric_limits<double>::epsilon();
+    const std::vector<double> cells{0.0, 1.0 + 40 * ulp, 1e-300, 1.0 + 41 * ulp, 10.0 / 3.0, 41.0};
     const std::string text =
         "FoamFile\n{\n    version 2.0;\n    format binary;\n    arch \"LSB;label=32;scalar=64\";\n"
         "    class volScalarField;\n    location \"0.001\";\n    object liquidFraction;\n}\n"
