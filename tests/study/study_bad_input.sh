@@ -3,8 +3,8 @@
 # non-zero exit and a message naming the entry or file and the stage, and
 # leave every finished stage as it was.
 #   - studyDict: a mistyped entry (with the suggestion), a missing entry, a
-#     value of the wrong kind, a layer thickness that is not whole cells, a
-#     #calc (refused by file and line);
+#     value of the wrong kind, an unknown laser model, a layer thickness that
+#     is not whole cells, a #calc (refused by file and line);
 #   - between stages: a corrupt floor STL before raking, a truncated
 #     particle dump before the bed metrics.
 set -euo pipefail
@@ -40,6 +40,8 @@ study missing '/^    gap         60e-6;/d'
 expect_failure missing "missing entry raking/gap"
 study wrong-kind 's/^layers          2;/layers          two;/'
 expect_failure wrong-kind "entry layers = 'two'" "positive whole number"
+study laser-model 's/^    model       firstHitGaussian;/    model       gaussian;/'
+expect_failure laser-model "entry laser/model = 'gaussian'" "must be one of firstHitGaussian, surfaceGaussian"
 study thickness 's/^layerThickness  60e-6;/layerThickness  65e-6;/'
 expect_failure thickness "layerThickness = 6.5e-05 m is not a whole number of cells"
 # What OpenFOAM would evaluate and the reader does not: refused at its line.

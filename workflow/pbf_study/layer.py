@@ -199,11 +199,14 @@ class Layer:
         set_entry("constant/transportProperties", "metal", '{ #include "%s" }' % s["material"])
         set_entry("constant/transportProperties", "gas", '{ #include "%s" }' % s["gas"])
         set_entry("constant/heatSourceProperties", "absorptivity", str(laser["absorptivity"]))
-        # The radius belongs to the template's laser model, whichever it is.
-        heat_source = read_dictionary(os.path.join(tmp, "constant", "heatSourceProperties")).get("heatSource")
-        if not heat_source:
-            raise StageError("%s/constant/heatSourceProperties (cfdTemplate): no entry heatSource" % template)
-        set_entry("constant/heatSourceProperties", heat_source + "Coeffs/radius", str(laser["radius"]))
+        set_entry("constant/heatSourceProperties", "heatSource", laser["model"])
+        # The beam's radius: in the model's coefficients if the template has
+        # them, else at the top level, where either model reads it.
+        coefficients = laser["model"] + "Coeffs"
+        in_template = read_dictionary(os.path.join(tmp, "constant", "heatSourceProperties"))
+        set_entry("constant/heatSourceProperties",
+                  coefficients + "/radius" if isinstance(in_template.get(coefficients), dict) else "radius",
+                  str(laser["radius"]))
         first_y = (g.width - (laser["tracks"] - 1) * laser["hatch"]) / 2
         if first_y < 0 or laser["trackStart"] + laser["trackLength"] > g.length:
             raise StageError("system/studyDict: %d tracks at laser/hatch %g m from x = %g m, %g m long, "

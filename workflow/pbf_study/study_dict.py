@@ -44,6 +44,14 @@ non_negative = _number(float, lambda v: v >= 0, "a number >= 0")
 fraction = _number(float, lambda v: 0 < v <= 1, "a number in (0, 1]")
 
 
+def one_of(*words):
+    def convert(text):
+        if text not in words:
+            raise ValueError("must be one of " + ", ".join(words))
+        return text
+    return convert
+
+
 # entry: (conversion, meaning); sub-dictionaries nest.
 SCHEMA = {
     "material": (path, "material file of the metal (openfoam-solver/materials)"),
@@ -84,6 +92,9 @@ SCHEMA = {
         "timeStepFraction": (fraction, "DEM time step as a fraction of the Rayleigh time"),
     },
     "laser": {
+        "model": (one_of("firstHitGaussian", "surfaceGaussian"),
+                  "laser model of the melt (heatSource of constant/heatSourceProperties): firstHitGaussian "
+                  "absorbs where the beam first meets metal, surfaceGaussian on every surface facing it"),
         "power": (length, "beam power [W]"),
         "speed": (length, "scan speed [m/s]"),
         "radius": (length, "1/e^2 beam radius [m]"),
