@@ -15,8 +15,8 @@ namespace interfaceCurvatures
 Foam::interfaceCurvatures::heightFunction::heightFunction(const dictionary& dict)
 :
     dictName_(dict.name()),
-    pureTolerance_(dict.lookupOrDefault<scalar>("pureTolerance", 1e-6)),
-    maxColumnCells_(dict.lookupOrDefault<label>("maxColumnCells", 5)),
+    pureTolerance_(dict.lookupOrDefault<scalar>("pureTolerance", 1e-3)),
+    maxColumnCells_(dict.lookupOrDefault<label>("maxColumnCells", 7)),
     fallback_
     (
         dict.lookupOrDefault<label>("alphaSmoothingPasses", 24),

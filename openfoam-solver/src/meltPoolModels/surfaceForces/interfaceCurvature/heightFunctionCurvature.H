@@ -49,8 +49,22 @@ Description
     the whole mesh, so the result does not depend on the decomposition.
 
         curvature           heightFunction;
-        pureTolerance       1e-6;   // optional
-        maxColumnCells      5;      // optional
+        pureTolerance       1e-3;   // optional
+        maxColumnCells      7;      // optional
+
+    The defaults are those with which the quick study's layer 2, melted
+    over the rough surface that layer 1 left, kept its melt together
+    (issue 12; layer 2's window run alone to 0.9 ms, one rank): with
+    1e-6 and 5 the columns failed in 27 % of the interface cells, 9.7 %
+    took the smoothed-alpha curvature, and the melt left 29 % of the
+    powder volume in the gas as fog; with 1e-6 and 7, 0.2 % and 9 %; with
+    1e-3 and 5, 8.8 % and 7 %; with 1e-3 and 7 (or 9), 1.0 % and 2.3 %;
+    with 1e-2 and 7, 7 % fog by 0.6 ms. The traces of metal that MULES
+    leaves in the gas (1e-6 .. 1e-3) end a column as gas does; the
+    smoothing-free columns reach across the two- to three-cell interface
+    of a re-melted surface. Layer 1 and the static droplet are unchanged
+    (fog 1.01 % against 1.04 %; pressure jump error 8.25e-4 against
+    8.21e-4, largest velocity 5.2e-4 against 6.4e-4 m/s).
 
 \*---------------------------------------------------------------------------*/
 
