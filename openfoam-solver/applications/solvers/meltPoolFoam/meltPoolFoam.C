@@ -65,6 +65,7 @@ int main(int argc, char *argv[])
     #include "createControl.H"
     #include "createTimeControls.H"
     #include "createFields.H"
+    #include "createPeakTemperature.H"
     // interFoam's VoF files, from OpenFOAM's source tree (Make/options):
     // createAlphaFluxes.H (alphaPhi10, the metal flux), alphaControls.H,
     // alphaEqnSubCycle.H (MULES), CourantNo.H, alphaCourantNo.H.
@@ -119,6 +120,7 @@ int main(int argc, char *argv[])
         }
 
         #include "checkTemperature.H"
+        #include "peakTemperature.H"
 
         runTime.write();
 
