@@ -15,7 +15,14 @@
 #      melting point): the study stops naming layer 2's cfd stage, keeps
 #      layer 1 and layer 2's finished stages, and once the template is
 #      mended the next run redoes only layer 2's cfd and sample, with the
-#      same results as run 1.
+#      same results as run 1;
+#   4. pictures that cannot be made: a copy of run 1 without layer 1's
+#      pictures, first with no pvbatch on the PATH, then without layer 1's
+#      particles.vtp: each time the study ends with exit 0, a warning
+#      naming what is missing, layer 2's pictures, the contact sheet and
+#      the layers.csv and tracks.csv of run 1.
+# Run 1's pictures are checked by check_pictures.py (sizes, not blank,
+# particles where the dump has them, the melted region marked).
 # All runs take their CFD template from a copy of cases/single-layer-melt
 # (run 3 breaks and mends it), and melt on 2 ranks as the default study
 # does (decomposePar, mpirun, reconstructPar; a resumed melt restarts from
@@ -41,6 +48,7 @@ echo "uninterrupted run: ${SECONDS} s"
 grep -m 2 "cfd    t = " "$work/once.log" || { echo "no progress line from a melt"; exit 1; }
 tail -n 12 "$work/once.log"
 /usr/bin/python3 "$root/tests/study/check_study.py" "$work/once" 2
+/usr/bin/python3 "$root/tests/study/check_pictures.py" "$work/once" 2
 
 # Run 2: kill once layer 1's solver has written its first time and gone
 # on, then resume.
@@ -88,7 +96,7 @@ PY
 
 # Run 3: a solver failure in layer 2, then the retry.
 cp -r "$work/once" "$work/fault"
-rm -rf "$work/fault/layer-02/cfd" "$work/fault/layer-02/sample" "$work/fault/results"
+rm -rf "$work/fault/layer-02/cfd" "$work/fault/layer-02/sample" "$work/fault/layer-02/pictures" "$work/fault/results"
 controlDict="$work/template/system/controlDict"
 cp "$controlDict" "$work/controlDict.good"
 sed -i 's/^maxTemperature .*/maxTemperature  1000;/' "$controlDict"
@@ -103,8 +111,37 @@ done
 cp "$work/controlDict.good" "$controlDict"
 "$work/fault/Allrun" > "$work/fault-2.log" 2>&1 || { tail -n 40 "$work/fault-2.log"; exit 1; }
 redone=$(grep -o "layer [0-9]/2  [a-z]* *running" "$work/fault-2.log" | tr -s ' ' | tr '\n' ';')
-[ "$redone" = "layer 2/2 cfd running;layer 2/2 sample running;" ] || { echo "the retry ran: $redone"; exit 1; }
+[ "$redone" = "layer 2/2 cfd running;layer 2/2 sample running;layer 2/2 render running;" ] || { echo "the retry ran: $redone"; exit 1; }
 for result in layers.csv tracks.csv; do
     cmp "$work/once/results/$result" "$work/fault/results/$result" || { echo "retried $result differs"; exit 1; }
 done
 echo "solver failure in layer 2: reported, layer 1 kept, the retry redid only: $redone"
+
+# Run 4: the pictures of layer 1 cannot be made; the study still ends well.
+pictures_fail() {   # pictures_fail WHAT EXPECTED_WARNING [env ...]: one run of a copy of run 1
+    local what="$1" expected="$2"; shift 2
+    rm -rf "$work/nopictures"
+    cp -r "$work/once" "$work/nopictures"
+    rm -rf "$work/nopictures/layer-01/pictures" "$work/nopictures/results"
+    [ "$what" != "no particles.vtp" ] || rm "$work/nopictures/layer-01/dem/particles.vtp"
+    "$@" "$work/nopictures/Allrun" > "$work/nopictures.log" 2>&1 \
+        || { echo "$what: the study failed over a picture"; tail -n 20 "$work/nopictures.log"; exit 1; }
+    grep -A 30 "pbf-study: warning: layer 1, stage render failed" "$work/nopictures.log" | grep -q -- "$expected" \
+        || { echo "$what: no warning naming $expected:"; tail -n 20 "$work/nopictures.log"; exit 1; }
+    [ ! -e "$work/nopictures/layer-01/pictures" ] && [ -f "$work/nopictures/layer-02/pictures/bed-top.png" ] \
+        && [ -f "$work/nopictures/results/layers-pictures.png" ] \
+        || { echo "$what: layer 1 has pictures, or layer 2 or the contact sheet none"; exit 1; }
+    for result in layers.csv tracks.csv; do
+        cmp "$work/once/results/$result" "$work/nopictures/results/$result" || { echo "$what: $result differs"; exit 1; }
+    done
+    echo "$what: exit 0, results kept, warned: $(grep -o "stage render failed.*" "$work/nopictures.log" | head -c 200)"
+}
+# A PATH without ParaView's pvbatch: /usr/bin (and /bin, the same on Debian)
+# replaced by links to all of it but pvbatch.
+mkdir "$work/bin-without-pvbatch"
+for program in /usr/bin/*; do
+    [ "${program##*/}" = pvbatch ] || ln -s "$program" "$work/bin-without-pvbatch/"
+done
+path_without_pvbatch="$work/bin-without-pvbatch:$(tr ':' '\n' <<< "$PATH" | grep -v -x -e /usr/bin -e /bin | paste -sd:)"
+pictures_fail "no pvbatch" "pvbatch (ParaView's Python) not found" env PATH="$path_without_pvbatch"
+pictures_fail "no particles.vtp" "layer-01/dem/particles.vtp is missing"

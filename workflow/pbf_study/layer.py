@@ -1,4 +1,5 @@
-"""The stages of one layer (design.md, data flow): floor, dem, bed, cfd, sample.
+"""The stages of one layer (design.md, data flow): floor, dem, bed, cfd, sample,
+and render (the layer's pictures, pictures.py).
 
 Each function writes its stage's output into `tmp` (staging.Stage renames
 it into place) and reads only finished outputs of earlier stages.
@@ -10,11 +11,15 @@ import os
 import shutil
 
 from .geometry import number
+from .pictures import render_layer
 from .staging import StageError, clock, remove, run
 from .study_dict import read_entries
 
-STAGES = ("floor", "dem", "bed", "cfd", "sample")
+STAGES = ("floor", "dem", "bed", "cfd", "sample", "render")
 RESUMABLE = ("cfd",)   # a melt killed after a write continues from that time
+# A failure here is a warning: the layer's results stand, the next layers
+# run, and the next Allrun tries the stage again.
+OPTIONAL = ("render",)
 PREPARED = "prepared"  # in cfd.tmp once the case is set up: its end time
 SOLVED = "solved"      # in cfd.tmp once the melt has run to its end (and been reconstructed)
 
@@ -298,6 +303,10 @@ class Layer:
 
     def surface(self):
         return read_key_values(self.path("sample", "summary"))
+
+    # ----------------------------------------------------------- render
+    def render(self, tmp):
+        render_layer(self, tmp)
 
 
 def time_directories(case):

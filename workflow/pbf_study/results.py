@@ -1,11 +1,13 @@
-"""results/: layers.csv, tracks.csv, their plots, and the printed summary,
-gathered from the finished stages of every finished layer."""
+"""results/: layers.csv, tracks.csv, their plots, the contact sheet of the
+layers' pictures, and the printed summary, gathered from the finished
+stages of every finished layer."""
 import csv
 import glob
 import os
 
 from .geometry import number
 from .layer import STAGES, read_key_values
+from .pictures import contact_sheet
 from .staging import recorded_times, remove
 
 LAYER_COLUMNS = [
@@ -165,6 +167,8 @@ def write_results(study_directory, finished_layers):
     _write_csv(os.path.join(tmp, "wall-times.csv"), ["layer"] + ["%s_s" % name for name in STAGES],
                wall_time_rows(finished_layers))
     _plot(tmp, layers, tracks)
+    if any(os.path.isdir(layer.path("pictures")) for layer in finished_layers):
+        contact_sheet(os.path.join(tmp, "layers-pictures.png"), finished_layers)
     old = final + ".old"
     remove(old)
     if os.path.exists(final):

@@ -5,7 +5,7 @@ import sys
 import time
 
 from .geometry import Geometry
-from .layer import RESUMABLE, STAGES, Layer
+from .layer import OPTIONAL, RESUMABLE, STAGES, Layer
 from .results import summary, write_results
 from .staging import Stage, StageError, clock, recorded_times
 from .study_dict import StudyDictError, read_study_dict
@@ -57,13 +57,14 @@ def run_study(directory, out=sys.stdout):
         previous = Layer(study, geometry, k, layer_directory, previous, report,
                          float(os.environ.get("PBF_PROGRESS_SECONDS", PROGRESS_SECONDS)))
         layers.append(previous)
-    outputs = {"floor": "floor.stl"}
+    outputs = {"floor": "floor.stl", "render": "pictures"}
     stages = [Stage(layer, name, layer.path(outputs.get(name, name)), getattr(layer, name),
                     resumable=(name in RESUMABLE))
               for layer in layers for name in STAGES]
 
     started = time.monotonic()
     results_written = None
+    warnings = []
     for index, stage in enumerate(stages):
         label = "layer %d/%d  %-6s" % (stage.layer.number, len(layers), stage.name)
         if stage.done():
@@ -72,20 +73,26 @@ def run_study(directory, out=sys.stdout):
         try:
             seconds = stage.execute()
         except (StageError, StudyDictError, OSError) as error:
-            raise StageError("layer %d, stage %s failed: %s\nFinished stages are kept; the unfinished "
-                             "output is in %s.tmp; run Allrun again to retry from this stage."
-                             % (stage.layer.number, stage.name, error, stage.output))
-        times = recorded_times([layer.directory for layer in layers])
-        left = [s for s in stages[index + 1:] if not s.done()]
-        known = [sum(times[s.name]) / len(times[s.name]) for s in left if s.name in times]
-        estimate = clock(sum(known)) + ("" if len(known) == len(left) else " + unknown")
-        print("%s done in %s  (elapsed %s, left ~%s)" % (label, clock(seconds),
-              clock(time.monotonic() - started), estimate if left else "0:00:00"), file=out, flush=True)
+            if stage.name not in OPTIONAL:
+                raise StageError("layer %d, stage %s failed: %s\nFinished stages are kept; the unfinished "
+                                 "output is in %s.tmp; run Allrun again to retry from this stage."
+                                 % (stage.layer.number, stage.name, error, stage.output))
+            warnings.append("layer %d, stage %s failed (the layer's results are kept; run Allrun again to "
+                            "retry it): %s" % (stage.layer.number, stage.name, error))
+            print("%s FAILED, the study goes on: %s" % (label, error), file=out, flush=True)
+        else:
+            times = recorded_times([layer.directory for layer in layers])
+            left = [s for s in stages[index + 1:] if not s.done()]
+            known = [sum(times[s.name]) / len(times[s.name]) for s in left if s.name in times]
+            estimate = clock(sum(known)) + ("" if len(known) == len(left) else " + unknown")
+            print("%s done in %s  (elapsed %s, left ~%s)" % (label, clock(seconds),
+                  clock(time.monotonic() - started), estimate if left else "0:00:00"), file=out, flush=True)
         if stage.name == STAGES[-1]:
             results_written = write_results(directory, [l for l in layers if os.path.isdir(l.path("sample"))])
     if results_written is None:
         results_written = write_results(directory, layers)
     print("\nResults in %s:\n%s" % (os.path.join(directory, "results"), summary(*results_written)), file=out)
+    return warnings
 
 
 def main(argv):
@@ -93,11 +100,15 @@ def main(argv):
         print("usage: pbf-study [STUDY_DIRECTORY]\n" + __doc__)
         return 0 if len(argv) == 2 else 2
     try:
-        run_study(argv[1] if len(argv) == 2 else ".")
+        warnings = run_study(argv[1] if len(argv) == 2 else ".")
     except (StageError, StudyDictError) as error:
         print("pbf-study: error: %s" % error, file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         print("pbf-study: interrupted; run Allrun again to continue from the unfinished stage", file=sys.stderr)
         return 130
+    # Missing pictures do not make a finished study fail (exit 0): its
+    # results are complete; the warnings are repeated here, last, to be seen.
+    for warning in warnings:
+        print("pbf-study: warning: %s" % warning, file=sys.stderr)
     return 0
