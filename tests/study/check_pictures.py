@@ -27,6 +27,7 @@ import matplotlib.image
 import numpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow"))
+from check_study import particle_rows  # noqa: E402  (this script's folder)
 from pbf_study.geometry import Geometry  # noqa: E402
 from pbf_study.pictures import IMAGE_SIZE, PICTURES, pixel, side_view_heights, views  # noqa: E402
 
@@ -37,15 +38,6 @@ GREY = 0.02         # shaded grey floor, anti-aliased: max - min of R, G, B belo
 
 def saturation(rgb):
     return rgb.max(axis=-1) - rgb.min(axis=-1)
-
-
-def particle_centres(dump):
-    with open(dump) as file:
-        lines = file.read().splitlines()
-    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-    names = lines[start].split()[2:]
-    rows = [dict(zip(names, map(float, line.split()))) for line in lines[start + 1:] if line.strip()]
-    return [(r["x"], r["y"], r["z"], r["radius"]) for r in rows]
 
 
 def window_pixels(view, corners):
@@ -96,8 +88,9 @@ def main(study_directory, layers):
         if "bed-top.png" in images:
             rgb = images["bed-top.png"]
             view = pictures["bed-top.png"]
-            over = [p for p in particle_centres(os.path.join(layer, "dem", "particles.dump"))
-                    if 0 <= p[0] <= length and 0 <= p[1] <= width]
+            over = [(p["x"], p["y"], p["z"], p["radius"])
+                    for p in particle_rows(os.path.join(layer, "dem", "particles.dump"))
+                    if 0 <= p["x"] <= length and 0 <= p["y"] <= width]
             centres = [pixel(view, p[:3]) for p in over]
             shown = [saturation(rgb[int(round(row)), int(round(column))]) > SATURATED for column, row in centres]
             check(over and all(shown), "layer %d bed-top.png: the colour map at the centres of all %d particles "

@@ -32,13 +32,17 @@ import os
 import sys
 
 
-def spheres(dump):
+def particle_rows(dump):
+    """The particles of a LIGGGHTS dump's last snapshot, each a dict by column name."""
     with open(dump) as file:
         lines = file.read().splitlines()
     start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
     names = lines[start].split()[2:]
-    rows = [dict(zip(names, map(float, line.split()))) for line in lines[start + 1:] if line.strip()]
-    return [(r["x"], r["z"], r["radius"]) for r in rows]
+    return [dict(zip(names, map(float, line.split()))) for line in lines[start + 1:] if line.strip()]
+
+
+def spheres(dump):
+    return [(r["x"], r["z"], r["radius"]) for r in particle_rows(dump)]
 
 
 def disc_inside(rho, x, length):

@@ -64,15 +64,17 @@ def particles_over_floor(job):
         crossed = locator.IntersectWithLine([x, y, above], [x, y, below], 1e-12, distance, hit, parametric, sub_id)
         return hit[2] if crossed else job["platformHeight"]
 
-    centres = (vtk_to_numpy(particles.GetPoints().GetData()) if particles.GetNumberOfPoints()
-               else numpy.zeros((0, 3)))
+    if particles.GetNumberOfPoints():
+        centres = vtk_to_numpy(particles.GetPoints().GetData())
+        radii = vtk_to_numpy(particles.GetPointData().GetArray("radius"))
+    else:
+        centres, radii = numpy.zeros((0, 3)), numpy.zeros(0)
     x_min, x_max, y_min, y_max = job["window"]
     inside = ((centres[:, 0] >= x_min) & (centres[:, 0] <= x_max)
               & (centres[:, 1] >= y_min) & (centres[:, 1] <= y_max))
     centres = centres[inside]
     arrays = {
-        "radius": vtk_to_numpy(particles.GetPointData().GetArray("radius"))[inside]
-        if particles.GetNumberOfPoints() else numpy.zeros(0),
+        "radius": radii[inside],
         "heightAboveFloor_um": numpy.array([(z - floor_height(x, y)) * MICROMETRES for x, y, z in centres]),
     }
     bed = vtkPolyData()
@@ -92,7 +94,7 @@ def producer(data):
 
 
 def new_view(job):
-    """The one view of every picture (a render window costs seconds to set up)."""
+    """The one view of every picture (each render window costs about a second to set up)."""
     view = pv.CreateView("RenderView")
     view.ViewSize = job["imageSize"]
     view.OrientationAxesVisibility = 0
@@ -105,12 +107,12 @@ def new_view(job):
     return view
 
 
-def colour_bar(view, display, array, value_range, title):
+def colour_bar(view, display, array, preset, value_range, title):
     """Colours display by the point array over the study's fixed range."""
     pv.ColorBy(display, ("POINTS", array))
     lookup = pv.GetColorTransferFunction(array)
     lookup.AutomaticRescaleRangeMode = "Never"
-    lookup.ApplyPreset("Viridis (matplotlib)" if array.startswith("height") else "Inferno (matplotlib)", True)
+    lookup.ApplyPreset(preset, True)
     lookup.RescaleTransferFunction(*value_range)
     bar = pv.GetScalarBar(lookup, view)
     bar.Title = title
@@ -172,8 +174,8 @@ class Annotations:
 
 def bed_pictures(job, view, annotations):
     particles, floor = particles_over_floor(job)
-    floor_display = pv.Show(producer(floor), view)
-    solid_colour(floor_display, FLOOR_GREY)
+    floor_source = producer(floor)
+    solid_colour(pv.Show(floor_source, view), FLOOR_GREY)
     spheres = pv.Glyph(Input=producer(particles), GlyphType="Sphere")
     spheres.GlyphType.ThetaResolution = 16
     spheres.GlyphType.PhiResolution = 12
@@ -181,14 +183,14 @@ def bed_pictures(job, view, annotations):
     spheres.ScaleFactor = 2.0   # the glyph sphere has radius 0.5
     spheres.GlyphMode = "All Points"
     spheres_display = pv.Show(spheres, view)
-    colour_bar(view, spheres_display, "heightAboveFloor_um", job["heightRange_um"],
+    colour_bar(view, spheres_display, "heightAboveFloor_um", "Viridis (matplotlib)", job["heightRange_um"],
                "particle centre\nabove floor [\u00b5m]")
     caption = "layer %d: raked bed, %d particles over the platform" % (job["layer"], particles.GetNumberOfPoints())
     for picture in ("bed-top.png", "bed-side.png"):
         annotations.save(job, picture, caption)
     spheres_display.SetScalarBarVisibility(view, False)
     pv.Hide(spheres, view)
-    pv.Hide(floor_display.Input, view)
+    pv.Hide(floor_source, view)
 
 
 def melt_pictures(job, view, annotations):
@@ -211,7 +213,8 @@ def melt_pictures(job, view, annotations):
     melted = pv.Contour(Input=surface, ContourBy=["POINTS", "peakTemperature"],
                         Isosurfaces=[job["meltingTemperature"]])
     surface_display = pv.Show(surface, view)
-    colour_bar(view, surface_display, "peakTemperature", job["temperatureRange"], "peak\ntemperature [K]")
+    colour_bar(view, surface_display, "peakTemperature", "Inferno (matplotlib)", job["temperatureRange"],
+               "peak\ntemperature [K]")
     outline = pv.Show(melted, view)
     solid_colour(outline, MELTED_EDGE)
     outline.LineWidth = 3
