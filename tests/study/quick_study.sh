@@ -17,7 +17,7 @@
 #      mended the next run redoes only layer 2's cfd and sample, with the
 #      same results as run 1;
 #   4. pictures that cannot be made: a copy of run 1 without layer 1's
-#      pictures, first with no pvbatch on the PATH, then without layer 1's
+#      pictures, first with no pvbatch (PBF_PVBATCH names none), then without layer 1's
 #      particles.vtp: each time the study ends with exit 0, a warning
 #      naming what is missing, layer 2's pictures, the contact sheet and
 #      the layers.csv and tracks.csv of run 1.
@@ -136,12 +136,6 @@ pictures_fail() {   # pictures_fail WHAT EXPECTED_WARNING [env ...]: one run of 
     done
     echo "$what: exit 0, results kept, warned: $(grep -o "stage render failed.*" "$work/nopictures.log" | head -c 200)"
 }
-# A PATH without ParaView's pvbatch: /usr/bin (and /bin, the same on Debian)
-# replaced by links to all of it but pvbatch.
-mkdir "$work/bin-without-pvbatch"
-for program in /usr/bin/*; do
-    [ "${program##*/}" = pvbatch ] || ln -s "$program" "$work/bin-without-pvbatch/"
-done
-path_without_pvbatch="$work/bin-without-pvbatch:$(tr ':' '\n' <<< "$PATH" | grep -v -x -e /usr/bin -e /bin | paste -sd:)"
-pictures_fail "no pvbatch" "pvbatch (ParaView's Python) not found" env PATH="$path_without_pvbatch"
+pictures_fail "no pvbatch" "pvbatch (ParaView's Python) not found: '$work/no-paraview/pvbatch'" \
+    env PBF_PVBATCH="$work/no-paraview/pvbatch"
 pictures_fail "no particles.vtp" "layer-01/dem/particles.vtp is missing"

@@ -2,9 +2,9 @@
 layers (results/layers-pictures.png).
 
 The render stage writes layer-NN/pictures/ with ParaView's pvbatch
-(render_layer.py beside this file). Debian's ParaView renders through X
+(render_layer.py beside this file; $PBF_PVBATCH, or pvbatch on the PATH). Debian's ParaView renders through X
 only (no EGL or OSMesa build): with DISPLAY set it renders off screen on
-that display, without it in a virtual X server (xvfb-run). The cameras and
+that display, without it in a virtual X server (Xvfb). The cameras and
 colour ranges come from the study, not from each layer's data, so that
 the same pixel is the same place and the same colour the same value in
 every layer.
@@ -12,6 +12,7 @@ every layer.
 import json
 import os
 import shutil
+import subprocess
 
 from .staging import StageError, run
 from .study_dict import StudyDictError, read_entries
@@ -48,6 +49,7 @@ def views(geometry, layers):
 
     top_height = _frame(length, width)
     top_centre_x = (0.5 - WINDOW_LEFT) * aspect * top_height
+    # The top views' scale bar lies above every layer's bed, never hidden.
     top_z = geometry.blade(layers) + geometry.gap
     top_bar_y = -(top_height - width) / 4
     top = {
@@ -60,17 +62,19 @@ def views(geometry, layers):
     side_height = _frame(length, high - low)
     side_centre_x = (0.5 - WINDOW_LEFT) * aspect * side_height
     side_bar_z = low - (side_height - (high - low)) / 4
+    in_front = -1e-6   # [m] the side views' scale bar, just before the window's near side y = 0
     side = {
         "camera": {"focalPoint": [side_centre_x, width / 2, (low + high) / 2],
                    "position": [side_centre_x, width / 2 - CAMERA_DISTANCE, (low + high) / 2],
                    "viewUp": [0, 0, 1], "parallelScale": side_height / 2},
-        "scaleBar": [[0, -1e-6, side_bar_z], [bar, -1e-6, side_bar_z]],
+        "scaleBar": [[0, in_front, side_bar_z], [bar, in_front, side_bar_z]],
     }
     return {"bed-top.png": top, "bed-side.png": side, "melt-top.png": top, "melt-side.png": side}
 
 
 def pixel(view, point):
-    """(column, row) of a point in a picture of `view` (row 0 at the top)."""
+    """(column, row) of a point in a picture of `view` (row 0 at the top):
+    where tests/study/check_pictures.py looks for what the picture shows."""
     camera = view["camera"]
     up = camera["viewUp"]
     towards = [f - p for f, p in zip(camera["focalPoint"], camera["position"])]
@@ -84,20 +88,42 @@ def pixel(view, point):
     return column, row
 
 
-def _pvbatch_command(script, job):
-    """pvbatch running script with the job, on the display or in a virtual one."""
-    pvbatch = shutil.which("pvbatch")
+def _pvbatch(script, job, log, tmp):
+    """Runs pvbatch on script with the job: on the display, or in a private
+    virtual X server (Xvfb picks a free display itself: two xvfb-run
+    --auto-servernum started at once can take the same one). The server
+    takes local clients only (-nolisten tcp) and no access control (-ac):
+    with it, pvbatch was refused at times (the host list)."""
+    wanted = os.environ.get("PBF_PVBATCH", "pvbatch")
+    pvbatch = shutil.which(wanted)
     if not pvbatch:
-        raise StageError("pvbatch (ParaView's Python) not found on PATH: install Debian's paraview and "
-                         "python3-paraview (etc/install-dependencies installs them)")
+        raise StageError("pvbatch (ParaView's Python) not found: '%s' (PBF_PVBATCH, default pvbatch on the "
+                         "PATH): install Debian's paraview and python3-paraview (etc/install-dependencies "
+                         "installs them) or set PBF_PVBATCH to a ParaView's pvbatch" % wanted)
     if os.environ.get("DISPLAY"):
-        return [pvbatch, "--force-offscreen-rendering", script, job]
-    xvfb_run = shutil.which("xvfb-run")
-    if not xvfb_run:
-        raise StageError("no X display (DISPLAY is unset) and xvfb-run not found: Debian's ParaView renders "
-                         "through X only; install Debian's xvfb (etc/install-dependencies installs it) "
-                         "or run with DISPLAY set")
-    return [xvfb_run, "--auto-servernum", "--server-args=-screen 0 1280x1024x24", pvbatch, script, job]
+        run([pvbatch, "--force-offscreen-rendering", script, job], log)
+        return
+    xvfb = shutil.which("Xvfb")
+    if not xvfb:
+        raise StageError("no X display (DISPLAY is unset) and no Xvfb: Debian's ParaView renders through X "
+                         "only; install Debian's xvfb (etc/install-dependencies installs it) or run with "
+                         "DISPLAY set")
+    xvfb_log = os.path.join(tmp, "log.Xvfb")
+    read_end, write_end = os.pipe()
+    with open(xvfb_log, "w") as out:
+        server = subprocess.Popen([xvfb, "-displayfd", str(write_end), "-screen", "0", "1280x1024x24",
+                                   "-nolisten", "tcp", "-ac"], pass_fds=(write_end,), stdout=out, stderr=out)
+    os.close(write_end)
+    try:
+        with os.fdopen(read_end) as pipe:
+            number = pipe.readline().strip()
+        if not number:
+            with open(xvfb_log, errors="replace") as out:
+                raise StageError("Xvfb did not start (log: %s):\n%s" % (xvfb_log, out.read()[-2000:]))
+        run(["env", "DISPLAY=:" + number, pvbatch, script, job], log)
+    finally:
+        server.terminate()
+        server.wait()
 
 
 def melting_temperature(metal, file):
@@ -143,7 +169,7 @@ def render_layer(layer, tmp):
     with open(job_file, "w") as file:
         json.dump(job, file, indent=1)
     script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "render_layer.py")
-    run(_pvbatch_command(script, job_file), layer.log("render"))
+    _pvbatch(script, job_file, layer.log("render"), tmp)
     missing = [name for name in PICTURES if not os.path.isfile(os.path.join(tmp, name))]
     if missing:
         raise StageError("pvbatch wrote no %s (log: %s)" % (", ".join(missing), layer.log("render")))
