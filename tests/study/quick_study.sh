@@ -17,10 +17,10 @@
 #      mended the next run redoes only layer 2's cfd and sample, with the
 #      same results as run 1;
 #   4. pictures that cannot be made: a copy of run 1 without layer 1's
-#      pictures, first with no pvbatch (PBF_PVBATCH names none), then without layer 1's
-#      particles.vtp: each time the study ends with exit 0, a warning
-#      naming what is missing, layer 2's pictures, the contact sheet and
-#      the layers.csv and tracks.csv of run 1.
+#      pictures, first with no pvbatch (PBF_PVBATCH names none), then
+#      without layer 1's particles.vtp: each time the study ends with
+#      exit 0, a warning naming what is missing, layer 2's pictures, the
+#      contact sheet and the layers.csv and tracks.csv of run 1.
 # Run 1's pictures are checked by check_pictures.py (sizes, not blank,
 # particles where the dump has them, the melted region marked).
 # All runs take their CFD template from a copy of cases/single-layer-melt

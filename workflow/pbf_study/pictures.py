@@ -88,7 +88,7 @@ def pixel(view, point):
     return column, row
 
 
-def _pvbatch(script, job, log, tmp):
+def _pvbatch(script, job, log):
     """Runs pvbatch on script with the job: on the display, or in a private
     virtual X server (Xvfb picks a free display itself: two xvfb-run
     --auto-servernum started at once can take the same one). The server
@@ -108,7 +108,7 @@ def _pvbatch(script, job, log, tmp):
         raise StageError("no X display (DISPLAY is unset) and no Xvfb: Debian's ParaView renders through X "
                          "only; install Debian's xvfb (etc/install-dependencies installs it) or run with "
                          "DISPLAY set")
-    xvfb_log = os.path.join(tmp, "log.Xvfb")
+    xvfb_log = log + "-Xvfb"
     read_end, write_end = os.pipe()
     with open(xvfb_log, "w") as out:
         server = subprocess.Popen([xvfb, "-displayfd", str(write_end), "-screen", "0", "1280x1024x24",
@@ -169,7 +169,7 @@ def render_layer(layer, tmp):
     with open(job_file, "w") as file:
         json.dump(job, file, indent=1)
     script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "render_layer.py")
-    _pvbatch(script, job_file, layer.log("render"), tmp)
+    _pvbatch(script, job_file, layer.log("render"))
     missing = [name for name in PICTURES if not os.path.isfile(os.path.join(tmp, name))]
     if missing:
         raise StageError("pvbatch wrote no %s (log: %s)" % (", ".join(missing), layer.log("render")))

@@ -72,11 +72,14 @@ def run_study(directory, out=sys.stdout):
         print("%s running ..." % label, file=out, flush=True)
         try:
             seconds = stage.execute()
-        except (StageError, StudyDictError, OSError) as error:
+        except Exception as error:
             if stage.name not in OPTIONAL:
+                if not isinstance(error, (StageError, StudyDictError, OSError)):
+                    raise
                 raise StageError("layer %d, stage %s failed: %s\nFinished stages are kept; the unfinished "
                                  "output is in %s.tmp; run Allrun again to retry from this stage."
                                  % (stage.layer.number, stage.name, error, stage.output))
+            # Whatever went wrong making pictures, the study's results stand.
             warnings.append("layer %d, stage %s failed (the layer's results are kept; run Allrun again to "
                             "retry it): %s" % (stage.layer.number, stage.name, error))
             print("%s FAILED, the study goes on: %s" % (label, error), file=out, flush=True)
