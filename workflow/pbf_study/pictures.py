@@ -2,9 +2,10 @@
 layers (results/layers-pictures.png).
 
 The render stage writes layer-NN/pictures/ with ParaView's pvbatch
-(render_layer.py beside this file; $PBF_PVBATCH, or pvbatch on the PATH). Debian's ParaView renders through X
-only (no EGL or OSMesa build): with DISPLAY set it renders off screen on
-that display, without it in a virtual X server (Xvfb). The cameras and
+(render_layer.py beside this file; $PBF_PVBATCH, or pvbatch on the PATH).
+Debian's ParaView renders through X only (no EGL or OSMesa build): with
+DISPLAY set it renders off screen on that display, without it in a
+virtual X server (Xvfb). The cameras and
 colour ranges come from the study, not from each layer's data, so that
 the same pixel is the same place and the same colour the same value in
 every layer.
@@ -14,8 +15,8 @@ import os
 import shutil
 import subprocess
 
+from .bridge import read_dictionary
 from .staging import StageError, run
-from .study_dict import StudyDictError, read_entries
 
 PICTURES = ("bed-top.png", "bed-side.png", "melt-top.png", "melt-side.png")
 IMAGE_SIZE = (900, 600)   # [px] width, height of every picture
@@ -140,10 +141,7 @@ def render_layer(layer, tmp):
     """The layer's four pictures in the directory tmp."""
     study, geometry = layer.study, layer.geometry
     transport = layer.path("cfd", "constant", "transportProperties")
-    try:
-        metal = read_entries(transport).get("metal", {})
-    except StudyDictError as error:
-        raise StageError(str(error))
+    metal = read_dictionary(transport).get("metal", {})
     if "boilingPoint" not in metal:
         raise StageError("%s: the metal has no boilingPoint (the top of the temperature colour bar)" % transport)
     pictures = views(geometry, study["layers"])
