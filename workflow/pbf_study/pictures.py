@@ -121,7 +121,7 @@ def _pvbatch(script, job, log):
         if not number:
             with open(xvfb_log, errors="replace") as out:
                 raise StageError("Xvfb did not start (log: %s):\n%s" % (xvfb_log, out.read()[-2000:]))
-        run(["env", "DISPLAY=:" + number, pvbatch, script, job], log)
+        run([pvbatch, script, job], log, env=dict(os.environ, DISPLAY=":" + number))
     finally:
         server.terminate()
         server.wait()

@@ -28,8 +28,9 @@ def remove(path):
         os.remove(path)
 
 
-def run(command, log, cwd=None, watch=None, every=600):
-    """Runs command, its output into the file log; StageError with the log's tail if it fails.
+def run(command, log, cwd=None, watch=None, every=600, env=None):
+    """Runs command (in the environment env, by default this one), its
+    output into the file log; StageError with the log's tail if it fails.
 
     watch, if given, is called every `every` seconds while it runs, with
     the seconds since it started (a progress report for long runs)."""
@@ -37,7 +38,7 @@ def run(command, log, cwd=None, watch=None, every=600):
         out.write("$ " + " ".join(command) + "\n")
         out.flush()
         try:
-            process = subprocess.Popen(command, cwd=cwd, stdout=out, stderr=subprocess.STDOUT)
+            process = subprocess.Popen(command, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, env=env)
         except FileNotFoundError:
             raise StageError("%s not found: source etc/bashrc and build the project (etc/build)" % command[0])
         start = time.monotonic()
