@@ -93,8 +93,8 @@ def _pvbatch(script, job, log):
     """Runs pvbatch on script with the job: on the display, or in a private
     virtual X server (Xvfb picks a free display itself: two xvfb-run
     --auto-servernum started at once can take the same one). The server
-    takes local clients only (-nolisten tcp) and no access control (-ac):
-    with it, pvbatch was refused at times (the host list)."""
+    takes local clients only (-nolisten tcp) and has no access control
+    (-ac): without -ac its host list refused pvbatch at times."""
     wanted = os.environ.get("PBF_PVBATCH", "pvbatch")
     pvbatch = shutil.which(wanted)
     if not pvbatch:
