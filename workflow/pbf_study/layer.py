@@ -1,4 +1,5 @@
-"""The stages of one layer (design.md, data flow): floor, dem, bed, cfd, sample.
+"""The stages of one layer (design.md, data flow): floor, dem, bed, cfd, sample,
+and render (the layer's pictures, pictures.py).
 
 Each function writes its stage's output into `tmp` (staging.Stage renames
 it into place) and reads only finished outputs of earlier stages.
@@ -11,10 +12,14 @@ import shutil
 
 from .bridge import executable as bridge, read_dictionary
 from .geometry import number
+from .pictures import render_layer
 from .staging import StageError, clock, remove, run
 
-STAGES = ("floor", "dem", "bed", "cfd", "sample")
+STAGES = ("floor", "dem", "bed", "cfd", "sample", "render")
 RESUMABLE = ("cfd",)   # a melt killed after a write continues from that time
+# A failure here is a warning: the layer's results stand, the next layers
+# run, and the next Allrun tries the stage again.
+OPTIONAL = ("render",)
 PREPARED = "prepared"  # in cfd.tmp once the case is set up: its end time
 SOLVED = "solved"      # in cfd.tmp once the melt has run to its end (and been reconstructed)
 
@@ -296,6 +301,10 @@ class Layer:
 
     def surface(self):
         return read_summary(self.path("sample", "summary"))
+
+    # ----------------------------------------------------------- render
+    def render(self, tmp):
+        render_layer(self, tmp)
 
 
 def time_directories(case):
