@@ -40,12 +40,8 @@ Description
     gathered metal fraction, so a column crossing processor boundaries
     gives the same result as in serial.
 
-        heatSource          firstHitGaussian;
-        firstHitGaussianCoeffs
-        {
-            radius      50e-6;      // 1/e^2 radius [m]
-            direction   (0 0 -1);   // beam propagation direction, a mesh axis
-        }
+        heatSource          firstHitGaussian;   // radius and direction
+                                                // (a mesh axis): gaussianBeam
 
 \*---------------------------------------------------------------------------*/
 

@@ -14,10 +14,10 @@ Description
     supplies s; heatSourceModel normalises the weight to absorptivity times
     the beam power.
 
-        <model>Coeffs
+        <model>Coeffs               // or, without it, at the top level
         {
             radius      50e-6;      // 1/e^2 radius [m]
-            direction   (0 0 -1);   // beam propagation direction
+            direction   (0 0 -1);   // beam propagation direction (default)
         }
 
 \*---------------------------------------------------------------------------*/

@@ -19,7 +19,8 @@ Description
         heatSource      surfaceGaussian;
         absorptivity    0.35;       // cite the source in the case
         scanPath        "<constant>/scanPath";
-        surfaceGaussianCoeffs { ... }
+        surfaceGaussianCoeffs { ... }   // optional: else the model's
+                                        // entries at the top level
 
 \*---------------------------------------------------------------------------*/
 

@@ -17,13 +17,7 @@ Description
     rho_g)) puts the power where the mass is: without it, half of it would
     go into gas cells, whose heat capacity is a thousandth of the metal's. Every surface facing the beam within its
     footprint receives power: there is no shadowing (a ray-tracing model
-    would add it).
-
-        surfaceGaussianCoeffs
-        {
-            radius      50e-6;      // 1/e^2 radius [m]
-            direction   (0 0 -1);   // beam propagation direction
-        }
+    would add it). Radius and direction: gaussianBeam.
 
 \*---------------------------------------------------------------------------*/
 

@@ -60,12 +60,12 @@ class surfaceHeatLosses
     PtrList<surfaceHeatLossModel> models_;
     PtrList<uniformDimensionedScalarField> powers_;
 
-    // The linearisation of the last sink(): per loss, w q(T*) [W/m^3] and
-    // w dq/dT(T*) [W/(m^3 K)], w the interface weight; and T*.
     // The interface weight of every cell, times what it sees of the
     // surroundings with visibleFrom (correct()).
     scalarField surfaceWeight_;
 
+    // The linearisation of the last sink(): per loss, w q(T*) [W/m^3] and
+    // w dq/dT(T*) [W/(m^3 K)], w the interface weight; and T*.
     List<scalarField> rates_;
     List<scalarField> slopes_;
     scalarField linearisationTemperature_;
