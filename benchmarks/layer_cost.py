@@ -11,7 +11,10 @@ a turn-around, track 2 (back, beside it), and cooling. The variants (the
 baseline: the settings before issue 13 over the template's, BASELINE, with
 the solver of --baseline-build if given, and then those settings with this
 build's solver; new: the template as it is) run in turn, `--pairs` rounds,
-so that the machine's load falls on all of them.
+so that the machine's load falls on all of them. With `--ranks 1 2` each
+variant runs on one rank and then, decomposed into slabs along x as the
+study's cfd stage does, on two, and the wall seconds a step of the two are
+compared (the parallel efficiency).
 
 Prints, per run and per kind of step: wall and CPU seconds per step (each
 step timed as its log line arrives; CPU from the solver's ExecutionTime),
@@ -84,11 +87,13 @@ def saved_bed(directory):
 
 
 def make_layer(layer_directory, ranks=None):
+    """The default study's layer 1 in layer_directory; on `ranks` ranks (slabs along x) if given."""
     file = os.path.join(DEFAULT_STUDY, "system", "studyDict")
     study = read_study_dict(file)
     if ranks is not None:
         study = copy.deepcopy(study)
         study["ranks"] = ranks
+        study["decomposition"] = {"method": "simple", "split": [ranks, 1, 1]}
     os.makedirs(layer_directory, exist_ok=True)
     return Layer(study, Geometry(study, file), 1, layer_directory, None, print, 600)
 
@@ -199,10 +204,14 @@ def parse(lines, log_name, clock, copy=None):
     return steps
 
 
-def melt(case, environment):
-    """Runs meltPoolFoam; its steps (parse), each timed as its line arrives, and the process's CPU seconds."""
+def melt(case, environment, layer=None):
+    """Runs meltPoolFoam, on the ranks of layer (a decomposed case) if given, else on one; its steps (parse),
+    each timed as its line arrives, and the CPU seconds of the process and its ranks."""
     log = open(os.path.join(case, "log.meltPoolFoam"), "w")
-    process = subprocess.Popen(["meltPoolFoam", "-case", case], stdout=subprocess.PIPE,
+    command = ["meltPoolFoam", "-case", case]
+    if layer is not None and layer.study["ranks"] > 1:
+        command = layer.on_ranks(command + ["-parallel"])
+    process = subprocess.Popen(command, stdout=subprocess.PIPE,
                                stderr=subprocess.STDOUT, text=True, env=environment)
     steps = parse(process.stdout, log.name, lambda cpu: time.monotonic(), copy=log)
     _, status, usage = os.wait4(process.pid, 0)
@@ -245,7 +254,7 @@ def layer_phases(study):
             (laser["tracks"] - 1) * laser["turnaround"], study["melt"]["coolingTime"])
 
 
-def report(name, steps, cpu_total, wall_total, n_cells, study, max_delta_t, thermal):
+def report(name, steps, cpu_total, wall_total, n_cells, study, max_delta_t, thermal, ranks=1):
     print("\n%s: %d steps in %.1f us simulated, wall %.1f s (%.3f s/step), CPU %.1f s (%.3f s/step; the "
           "process's, start-up included: %.1f s)"
           % (name, len(steps), 1e6 * sum(s["dt"] for s in steps), sum(s["wall"] for s in steps),
@@ -282,8 +291,8 @@ def report(name, steps, cpu_total, wall_total, n_cells, study, max_delta_t, ther
 
     liquid_until = max([s["t"] for s in steps if s["kind"] == "beam off, liquid"])
     print("  liquid metal to t = %.1f us of the run's %.1f us" % (1e6 * liquid_until, 1e6 * steps[-1]["t"]))
-    print("  projected layer (1 rank; %.2f ms beam on, %.2f ms turn-arounds, %.2f ms cooling); beam off solid as %s"
-          % (1e3 * on, 1e3 * turns, 1e3 * cooling,
+    print("  projected layer (%d rank%s; %.2f ms beam on, %.2f ms turn-arounds, %.2f ms cooling); beam off solid as %s"
+          % (ranks, "s" if ranks > 1 else "", 1e3 * on, 1e3 * turns, 1e3 * cooling,
              "thermal-only steps of %.3g s (min(maxDeltaT, diffusion limit)), the warm-up's cost a step"
              % min(max_delta_t, thermal[-1]["diffusionLimit"]) if thermal else
              "flow steps at the liquid ones' rate (held by the flow Courant number)"))
@@ -293,6 +302,20 @@ def report(name, steps, cpu_total, wall_total, n_cells, study, max_delta_t, ther
               "study of %d layers %.1f-%.1f h (melts only)"
               % (clock, beam, liquid, solid, beam + min(solid, liquid), beam + max(solid, liquid), study["layers"],
                  study["layers"] * (beam + min(solid, liquid)), study["layers"] * (beam + max(solid, liquid))))
+
+
+def efficiency(walls, ranks):
+    """Each variant's wall seconds a step on N ranks against the first rank count's, run in the same round."""
+    reference = ranks[0]
+    for (name, round, n), (count, wall) in sorted(walls.items()):
+        if n == reference:
+            continue
+        reference_count, reference_wall = walls[name, round, reference]
+        speed_up = (reference_wall / reference_count) / (wall / count)
+        print("%s, round %d: %d ranks against %d: %d and %d steps, wall %.3f and %.3f s a step, speed-up %.2f, "
+              "parallel efficiency %.0f %%" % (name, round, n, reference, count, reference_count, wall / count,
+                                               reference_wall / reference_count, speed_up,
+                                               100 * speed_up * reference / n))
 
 
 def main():
@@ -318,6 +341,10 @@ def main():
     parser.add_argument("--warm-up-from", metavar="CFD_DIR",
                         help="start from the warm-up that an earlier run kept (--keep: its warm-up/cfd)")
     parser.add_argument("--only-new", action="store_true", help="no baseline: only the new and --variant runs")
+    parser.add_argument("--ranks", type=int, nargs="+", default=[1], metavar="N",
+                        help="run each variant on each of these numbers of ranks (decomposed in slabs along x, "
+                             "started by the studyDict's launcher) and print the parallel efficiency against the "
+                             "first (default: 1)")
     parser.add_argument("--keep", help="keep the cases in this new directory (default: removed)")
     args = parser.parse_args()
     bed = saved_bed(os.path.abspath(args.bed))
@@ -327,6 +354,8 @@ def main():
     end = warm_end + 2 * args.track + args.turnaround + args.cooling
     this_build = os.path.abspath(args.build)
     variants = [] if args.only_new else [("baseline", args.baseline_build or this_build, BASELINE)]
+    if min(args.ranks) < 1:
+        sys.exit("layer-cost: --ranks %s: every number of ranks must be 1 or more" % args.ranks)
     if args.baseline_build:
         variants.append(("baseline settings, this build", this_build, BASELINE))
     variants.append(("new", this_build, {}))
@@ -343,9 +372,10 @@ def main():
     work = os.path.abspath(args.keep) if args.keep else tempfile.mkdtemp(prefix="layer-cost-")
     os.makedirs(work, exist_ok=True)
     print("layer-cost: bed %s; %g W, %g m/s; warm-up (new settings): %g us beam off, %g us beam on; then each "
-          "variant: %g us beam on, %g us turn-around, %g us track 2, %g us cooling; 1 rank; baseline = template + %s"
-          % (bed, study["laser"]["power"], study["laser"]["speed"], 1e6 * args.delay, 1e6 * args.warm,
-             1e6 * args.track, 1e6 * args.turnaround, 1e6 * args.track, 1e6 * args.cooling, BASELINE), flush=True)
+          "variant: %g us beam on, %g us turn-around, %g us track 2, %g us cooling; on %s rank(s); baseline = "
+          "template + %s" % (bed, study["laser"]["power"], study["laser"]["speed"], 1e6 * args.delay, 1e6 * args.warm,
+                             1e6 * args.track, 1e6 * args.turnaround, 1e6 * args.track, 1e6 * args.cooling,
+                             " and ".join(map(str, args.ranks)), BASELINE), flush=True)
     for name, build, settings in variants:
         print("  %s: %s%s" % (name, os.path.join(build, "openfoam", "bin", "meltPoolFoam"),
                               "" if settings is BASELINE or not settings else ", template + %s" % settings))
@@ -369,25 +399,35 @@ def main():
         thermal = [s for s in steps if s["thermal"]]
         report("warm-up (new settings, from the bed)", steps, cpu_total, time.monotonic() - start, n_cells, study,
                max_delta_t, thermal)
+        walls = {}   # (variant, round, ranks): (steps, wall seconds of its steps)
         for round in range(1, args.pairs + 1):
             for name, build, settings in variants:
-                case = os.path.join(work, "%s-%d" % (name.replace(" ", "-").replace(",", ""), round))
-                shutil.copytree(warm, case, symlinks=True)
-                os.remove(os.path.join(case, "log.meltPoolFoam"))
-                shutil.rmtree(os.path.join(case, "postProcessing"))
-                set_entries(case, {"system/controlDict": {"endTime": number(end), "writeInterval": number(end)}})
-                if args.warm_up_from:
-                    # A kept warm-up has its own run's scan, solution settings and time-step controls.
-                    write_scan_path(case, make_layer(os.path.join(work, "layer"), ranks=1), span)
-                    for file in ("fvSchemes", "fvSolution"):
-                        shutil.copy(os.path.join(study["cfdTemplate"], "system", file), os.path.join(case, "system"))
-                    set_entries(case, {"system/controlDict": template_step_controls(study["cfdTemplate"])})
-                set_entries(case, settings)
-                start = time.monotonic()
-                steps, cpu_total = melt(case, build_environment(build))
-                report("%s, round %d (from t = %g us)" % (name, round, 1e6 * warm_end), steps, cpu_total,
-                       time.monotonic() - start, n_cells, study, max_delta_t, thermal if settings is not BASELINE else [])
-                sys.stdout.flush()
+                for ranks in args.ranks:
+                    label = "%s, %d rank%s" % (name, ranks, "s" if ranks > 1 else "")
+                    case = os.path.join(work, "%s-%d-np%d" % (name.replace(" ", "-").replace(",", ""), round, ranks))
+                    shutil.copytree(warm, case, symlinks=True)
+                    os.remove(os.path.join(case, "log.meltPoolFoam"))
+                    shutil.rmtree(os.path.join(case, "postProcessing"))
+                    set_entries(case, {"system/controlDict": {"endTime": number(end), "writeInterval": number(end)}})
+                    if args.warm_up_from:
+                        # A kept warm-up has its own run's scan, solution settings and time-step controls.
+                        write_scan_path(case, make_layer(os.path.join(work, "layer"), ranks=1), span)
+                        for file in ("fvSchemes", "fvSolution"):
+                            shutil.copy(os.path.join(study["cfdTemplate"], "system", file),
+                                        os.path.join(case, "system"))
+                        set_entries(case, {"system/controlDict": template_step_controls(study["cfdTemplate"])})
+                    set_entries(case, settings)
+                    layer = make_layer(os.path.join(work, "layer-np%d" % ranks), ranks=ranks)
+                    if ranks > 1:
+                        layer.decompose(case)
+                    start = time.monotonic()
+                    steps, cpu_total = melt(case, build_environment(build), layer)
+                    report("%s, round %d (from t = %g us)" % (label, round, 1e6 * warm_end), steps, cpu_total,
+                           time.monotonic() - start, n_cells, study, max_delta_t,
+                           thermal if settings is not BASELINE else [], ranks)
+                    walls[name, round, ranks] = (len(steps), sum(s["wall"] for s in steps))
+                    sys.stdout.flush()
+        efficiency(walls, args.ranks)
     finally:
         if not args.keep:
             shutil.rmtree(work)

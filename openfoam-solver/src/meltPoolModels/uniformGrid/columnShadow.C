@@ -39,6 +39,14 @@ Foam::columnShadow::columnShadow
 }
 
 
+Foam::FixedList<Foam::label, 3> Foam::columnShadow::reach() const
+{
+    FixedList<label, 3> cells(0);
+    cells[axis_] = grid_.n(axis_);
+    return cells;
+}
+
+
 Foam::scalarField Foam::columnShadow::reaching
 (
     const scalarField& gridAlpha,
@@ -52,10 +60,12 @@ Foam::scalarField Foam::columnShadow::reaching
     // transmitted[r]: the fraction past the first r cells of the column
     List<scalar> transmitted(nd + 1);
     FixedList<label, 3> c;
-    for (c[t1] = 0; c[t1] < grid_.n(t1); ++c[t1])
+    for (const label i1 : grid_.around(t1, 0))
     {
-        for (c[t2] = 0; c[t2] < grid_.n(t2); ++c[t2])
+        c[t1] = i1;
+        for (const label i2 : grid_.around(t2, 0))
         {
+            c[t2] = i2;
             transmitted[0] = 1;
             for (label r = 0; r < nd; ++r)
             {

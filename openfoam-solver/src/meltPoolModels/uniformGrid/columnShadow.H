@@ -47,10 +47,15 @@ public:
 
     direction axis() const { return axis_; }
 
-    // Per cell of the whole grid, from the metal fraction of the whole grid
-    // (uniformGrid::gather): the fraction of the light that reaches the
-    // cell past the metal of the cells before it, leaving out the `skip`
-    // cells just before it (0: all of them).
+    // What reaching() reads of the metal fraction around this rank's
+    // cells: their whole columns along the axis, nothing beside them.
+    FixedList<label, 3> reach() const;
+
+    // Per cell of the columns through this rank's cells, from the metal
+    // fraction gathered with reach() (uniformGrid::gather): the fraction
+    // of the light that reaches the cell past the metal of the cells
+    // before it, leaving out the `skip` cells just before it (0: all of
+    // them); zero in the other cells of the grid.
     scalarField reaching(const scalarField& gridAlpha, const label skip = 0) const;
 };
 

@@ -4,6 +4,7 @@
 #include "cyclicPolyPatch.H"
 #include "processorPolyPatch.H"
 #include "processorCyclicPolyPatch.H"
+#include "PstreamBuffers.H"
 #include "symmetryPlanePolyPatch.H"
 #include "symmetryPolyPatch.H"
 
@@ -19,7 +20,10 @@ Foam::uniformGrid::uniformGrid
     h_(1),
     active_(false),
     side_(side::hold),
-    gridIndex_(mesh.nCells())
+    gridIndex_(mesh.nCells()),
+    lo_(labelMax),
+    hi_(-1),
+    boxes_(Pstream::nProcs())
 {
     const pointField& points = mesh.points();
     const boundBox bb(points, true);
@@ -117,7 +121,20 @@ Foam::uniformGrid::uniformGrid
             }
         }
         gridIndex_[celli] = ijk[0] + n_[0]*(ijk[1] + n_[1]*ijk[2]);
+        for (direction d = 0; d < 3; ++d)
+        {
+            lo_[d] = min(lo_[d], ijk[d]);
+            hi_[d] = max(hi_[d], ijk[d]);
+        }
     }
+    FixedList<label, 6>& box = boxes_[Pstream::myProcNo()];
+    for (direction d = 0; d < 3; ++d)
+    {
+        box[d] = lo_[d];
+        box[3 + d] = hi_[d];
+    }
+    Pstream::gatherList(boxes_);
+    Pstream::scatterList(boxes_);
     if (returnReduce(offGrid >= 0, orOp<bool>()))
     {
         FatalErrorInFunction
@@ -218,17 +235,140 @@ Foam::FixedList<Foam::label, 3> Foam::uniformGrid::ijk(const label g) const
 }
 
 
-Foam::scalarField Foam::uniformGrid::gather(const scalarField& local) const
+bool Foam::uniformGrid::within
+(
+    const FixedList<label, 3>& c,
+    const label proc,
+    const FixedList<label, 3>& reach
+) const
 {
-    scalarField all(size(), Zero);
+    const FixedList<label, 6>& box = boxes_[proc];
+    for (direction d = 0; d < 3; ++d)
+    {
+        const label lo = box[d] - reach[d], hi = box[3 + d] + reach[d];
+        if (box[d] > box[3 + d]) return false;      // a rank without cells
+        if (hi - lo + 1 >= n_[d]) continue;         // the whole grid line
+        // Beyond a held or mirrored side lie copies of cells inside the
+        // range already; beyond a periodic one, the other end's cells.
+        const bool inRange =
+            (lo <= c[d] && c[d] <= hi)
+         || (side_[2*d] == side::periodic && lo <= c[d] - n_[d])
+         || (side_[2*d + 1] == side::periodic && c[d] + n_[d] <= hi);
+        if (!inRange) return false;
+    }
+    return true;
+}
+
+
+Foam::labelList Foam::uniformGrid::around(const direction d, const label reach) const
+{
+    if (lo_[d] > hi_[d]) return labelList();
+    const label lo = lo_[d] - reach, hi = hi_[d] + reach;
+    if (hi - lo + 1 >= n_[d]) return identity(n_[d]);
+    DynamicList<label> indices(hi - lo + 1);
+    for (label i = lo; i <= hi; ++i)
+    {
+        const bool periodicBeyond = side_[2*d + (i < 0 ? 0 : 1)] == side::periodic;
+        if ((i >= 0 && i < n_[d]) || periodicBeyond)
+        {
+            indices.append(wrap(i, d));
+        }
+    }
+    return labelList(std::move(indices));
+}
+
+
+Foam::labelList Foam::uniformGrid::cellsAround(const FixedList<label, 3>& reach) const
+{
+    const labelList i(around(0, reach[0])), j(around(1, reach[1])), k(around(2, reach[2]));
+    labelList cells(i.size()*j.size()*k.size());
+    label count = 0;
+    for (const label kk : k)
+        for (const label jj : j)
+            for (const label ii : i)
+                cells[count++] = ii + n_[0]*(jj + n_[1]*kk);
+    return cells;
+}
+
+
+const Foam::uniformGrid::exchange& Foam::uniformGrid::exchangeFor
+(
+    const FixedList<label, 3>& reach
+) const
+{
+    const std::array<label, 3> key{{reach[0], reach[1], reach[2]}};
+    auto found = exchanges_.find(key);
+    if (found != exchanges_.end()) return found->second;
+
+    // Once per reach: who needs which of this rank's cells, and which
+    // grid cells each rank's values will be for.
+    exchange& x = exchanges_[key];
+    const label nProcs = Pstream::nProcs(), me = Pstream::myProcNo();
+    List<DynamicList<label>> send(nProcs);
     forAll(gridIndex_, celli)
     {
-        all[gridIndex_[celli]] = local[celli];
+        const FixedList<label, 3> c(ijk(gridIndex_[celli]));
+        for (label proc = 0; proc < nProcs; ++proc)
+        {
+            if (proc != me && within(c, proc, reach)) send[proc].append(celli);
+        }
     }
+    x.send.setSize(nProcs);
+    x.receive.setSize(nProcs);
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    for (label proc = 0; proc < nProcs; ++proc)
+    {
+        x.send[proc].transfer(send[proc]);
+        if (x.send[proc].size())
+        {
+            UOPstream toProc(proc, buffers);
+            toProc << labelList(UIndirectList<label>(gridIndex_, x.send[proc]));
+        }
+    }
+    labelList receivedBytes;
+    buffers.finishedSends(receivedBytes);
+    for (label proc = 0; proc < nProcs; ++proc)
+    {
+        if (receivedBytes[proc] > 0)
+        {
+            UIPstream fromProc(proc, buffers);
+            fromProc >> x.receive[proc];
+        }
+    }
+    return x;
+}
+
+
+Foam::scalarField Foam::uniformGrid::gather
+(
+    const scalarField& local,
+    const FixedList<label, 3>& reach
+) const
+{
+    scalarField all(size(), Zero);
+    UIndirectList<scalar>(all, gridIndex_) = local;
     if (Pstream::parRun())
     {
-        Pstream::listCombineGather(all, plusEqOp<scalar>());
-        Pstream::listCombineScatter(all);
+        const exchange& x = exchangeFor(reach);
+        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+        forAll(x.send, proc)
+        {
+            if (x.send[proc].size())
+            {
+                UOPstream toProc(proc, buffers);
+                toProc << scalarList(UIndirectList<scalar>(local, x.send[proc]));
+            }
+        }
+        buffers.finishedSends();
+        forAll(x.receive, proc)
+        {
+            if (x.receive[proc].size())
+            {
+                UIPstream fromProc(proc, buffers);
+                const scalarList values(fromProc);
+                UIndirectList<scalar>(all, x.receive[proc]) = values;
+            }
+        }
     }
     return all;
 }

@@ -18,10 +18,15 @@ Description
     that names the entry that needs the grid and what to use instead. It
     also finds what lies beyond each side from the patch types there:
     symmetry planes are mirrored, cyclics wrapped, anything else is held
-    (the boundary cell's value). Decomposed, gather() gives every rank the
-    field of the whole mesh (Pstream::listCombineGather/Scatter), so that
-    every rank can evaluate a grid line that crosses processor boundaries
-    and the result does not depend on the decomposition.
+    (the boundary cell's value). Decomposed, gather() gives each rank the
+    field on its own cells and on the cells within a reach of them (per
+    direction, across processor boundaries, wrapped or mirrored as the
+    sides say), exchanged with the ranks that hold them (PstreamBuffers),
+    so that a rank can evaluate the grid lines through its cells and the
+    result does not depend on the decomposition. Only what a rank's
+    stencils read travels, not the whole field: a gather of the whole
+    field to every rank costs each rank the whole mesh's traffic and
+    memory at every step, however many ranks share the work.
 
 \*---------------------------------------------------------------------------*/
 
@@ -30,6 +35,9 @@ Description
 
 #include "fvMesh.H"
 #include "FixedList.H"
+
+#include <array>
+#include <map>
 
 namespace Foam
 {
@@ -48,6 +56,22 @@ private:
     FixedList<bool, 3> active_;     // not empty
     FixedList<side, 6> side_;       // 2 d + 0 at the minimum, + 1 at the maximum
     labelList gridIndex_;           // of every local cell
+    FixedList<label, 3> lo_, hi_;   // this rank's cells: lo_ <= (i, j, k) <= hi_
+    List<FixedList<label, 6>> boxes_;   // every rank's (lo_, hi_)
+
+    // What gather() exchanges for one reach: per rank, the local cells
+    // sent to it and the grid indices of the cells received from it.
+    struct exchange
+    {
+        labelListList send;
+        labelListList receive;
+    };
+    mutable std::map<std::array<label, 3>, exchange> exchanges_;
+
+    // Whether cell (i, j, k) lies within reach of rank proc's cells.
+    bool within(const FixedList<label, 3>& c, const label proc, const FixedList<label, 3>& reach) const;
+
+    const exchange& exchangeFor(const FixedList<label, 3>& reach) const;
 
 public:
 
@@ -77,8 +101,22 @@ public:
 
     FixedList<label, 3> ijk(const label g) const;
 
-    // The field of the whole grid, on every rank, from each rank's cells.
-    scalarField gather(const scalarField& local) const;
+    // The indices along d of the cells within `reach` of this rank's,
+    // brought into the grid, each once.
+    labelList around(const direction d, const label reach) const;
+
+    // Grid indices of the cells within reach (per direction) of this
+    // rank's cells, its own included, each once.
+    labelList cellsAround(const FixedList<label, 3>& reach) const;
+
+    // A field of the whole grid that holds, on this rank, the values of
+    // its own cells and of the cells within reach of them (per direction;
+    // n(d) or more: the whole grid line), and zero elsewhere. Collective:
+    // every rank calls it with the same reach.
+    scalarField gather(const scalarField& local, const FixedList<label, 3>& reach) const;
+
+    // The same reach in every direction.
+    static FixedList<label, 3> reach(const label cells) { return FixedList<label, 3>(cells); }
 };
 
 } // End namespace Foam

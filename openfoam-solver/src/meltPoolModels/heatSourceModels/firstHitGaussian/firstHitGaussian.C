@@ -31,12 +31,17 @@ Foam::heatSourceModels::firstHitGaussian::surfaceShare
     const interfaceWeight& surface
 ) const
 {
-    // Every rank marches every column, from the metal indicator of the
-    // whole mesh: the share of its column's power that each cell takes,
-    // over the cell's length along the beam.
+    // Each rank marches the whole columns through its cells (their metal
+    // indicator gathered across processor boundaries): the share of its
+    // column's power that each cell takes, over the cell's length along
+    // the beam.
     const scalarField W
     (
-        grid_.gather(min(max(surface.indicator()().primitiveField(), scalar(0)), scalar(1)))
+        grid_.gather
+        (
+            min(max(surface.indicator()().primitiveField(), scalar(0)), scalar(1)),
+            shadow_.reach()
+        )
     );
     const scalarField share(shadow_.reaching(W)*W/grid_.h(shadow_.axis()));
     return tmp<scalarField>::New(UIndirectList<scalar>(share, grid_.gridIndex())());

@@ -36,9 +36,10 @@ Description
     The columns are grid lines: the mesh must be uniform Cartesian
     (uniformGrid: a FatalError naming this entry otherwise) and the beam
     direction along one of its axes (a FatalIOError naming `direction`
-    otherwise). Decomposed, every rank marches the whole grid from the
-    gathered metal fraction, so a column crossing processor boundaries
-    gives the same result as in serial.
+    otherwise). Decomposed, each rank marches the whole columns through
+    its cells, their metal fraction gathered from the ranks that hold
+    them, so a column crossing processor boundaries gives the same result
+    as in serial.
 
         heatSource          firstHitGaussian;   // radius and direction
                                                 // (a mesh axis): gaussianBeam

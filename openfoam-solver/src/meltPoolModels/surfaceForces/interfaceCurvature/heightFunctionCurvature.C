@@ -223,13 +223,21 @@ Foam::interfaceCurvatures::heightFunction::curvature
         return count;
     };
 
-    const scalarField a(grid.gather(alpha.primitiveField()));
+    // A cell's curvature depends on the cells within three of it (the fill
+    // of a failed cell from its block, then two sweeps into pure cells),
+    // and those cells' heights on the columns of maxColumnCells beyond.
+    const label fillReach = 3;
+    const labelList region(grid.cellsAround(uniformGrid::reach(fillReach)));
+    const scalarField a
+    (
+        grid.gather(alpha.primitiveField(), uniformGrid::reach(fillReach + maxColumnCells_))
+    );
 
     // 0: none yet, 1: from its own heights, 2: an interface cell without.
     List<char> state(N, char(0));
     scalarField k(N, Zero);
     DynamicList<label> failed;
-    forAll(a, g)
+    for (const label g : region)
     {
         if (a[g] > pureTolerance_ && a[g] < 1 - pureTolerance_)
         {
@@ -264,8 +272,7 @@ Foam::interfaceCurvatures::heightFunction::curvature
     };
 
     // Failed interface cells: the mean of their neighbours', else the
-    // smoothed-alpha curvature. Every rank has the whole field, so all
-    // take the same decisions.
+    // smoothed-alpha curvature.
     DynamicList<label> unresolved;
     scalarField filled(failed.size(), Zero);
     forAll(failed, fi)
@@ -278,11 +285,13 @@ Foam::interfaceCurvatures::heightFunction::curvature
     {
         k[failed[fi]] = filled[fi];
     }
-    if (unresolved.size())
+    // Collective (the fallback's gradients and the gather): on every rank
+    // if any has a cell to resolve.
+    if (returnReduce(unresolved.size(), sumOp<label>()))
     {
         const scalarField smooth
         (
-            grid.gather(fallback_.curvature(alpha, deltaN)().primitiveField())
+            grid.gather(fallback_.curvature(alpha, deltaN)().primitiveField(), uniformGrid::reach(fillReach))
         );
         for (const label g : unresolved)
         {
@@ -292,7 +301,7 @@ Foam::interfaceCurvatures::heightFunction::curvature
     if (debug)
     {
         label interface = 0, sharpFailed = 0;
-        forAll(state, g)
+        for (const label g : region)
         {
             if (state[g] != 0) ++interface;
             if (state[g] == 2 && a[g] > 0.01 && a[g] < 0.99) ++sharpFailed;
@@ -306,7 +315,7 @@ Foam::interfaceCurvatures::heightFunction::curvature
     // Two cells into the pure cells beside the interface: each sweep the
     // cells without a curvature next to those with one.
     DynamicList<label> front;
-    forAll(state, g)
+    for (const label g : region)
     {
         if (state[g] != 0) front.append(g);
     }

@@ -43,10 +43,12 @@ Description
     blockMesh blocks, the same spacing per direction everywhere): checked
     on first use (uniformGrid), a FatalError naming this entry otherwise.
     Its sides may be symmetry planes (mirrored), cyclic (wrapped) or
-    anything else (values of the boundary cell held). Decomposed, the metal fraction is
-    gathered to every rank (Pstream::listCombineGather/Scatter, one field
-    of the whole mesh a step), and every rank evaluates the interface of
-    the whole mesh, so the result does not depend on the decomposition.
+    anything else (values of the boundary cell held). Decomposed, each
+    rank evaluates the interface cells within three cells of its own (the
+    reach of the neighbour fill and its two sweeps) from the metal
+    fraction within maxColumnCells more (the columns), gathered from the
+    ranks that hold them (uniformGrid::gather), so its own cells get the
+    curvature they get in serial, whatever the decomposition.
 
         curvature           heightFunction;
         pureTolerance       1e-3;   // optional

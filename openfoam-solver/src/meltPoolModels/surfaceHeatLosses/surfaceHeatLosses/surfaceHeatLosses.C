@@ -75,7 +75,7 @@ void Foam::surfaceHeatLosses::correct()
         // the cell next to it (that cell is the surface's own interface).
         const scalarField seen
         (
-            view_->reaching(grid_->gather(weight_.alpha().primitiveField()), 1)
+            view_->reaching(grid_->gather(weight_.alpha().primitiveField(), view_->reach()), 1)
         );
         surfaceWeight_ *= UIndirectList<scalar>(seen, grid_->gridIndex())();
     }
