@@ -53,7 +53,9 @@ BASELINE = {
     "system/controlDict": {"courantCells": "all", "thermalOnlySteps": "no", "stopWhenSolid": "no",
                            "maxCo": "0.3", "maxAlphaCo": "0.3"},
     "system/fvSchemes": {"laplacianSchemes/default": "Gauss linear corrected", "snGradSchemes/default": "corrected"},
-    "system/fvSolution": {"solvers/p_rgh/relTol": "0", "solvers/T.*/lagTransport": "no"},
+    "system/fvSolution": {"solvers/p_rgh/relTol": "0", "solvers/T.*/lagTransport": "no",
+                          "solvers/p_rgh/solver": "GAMG", "solvers/p_rgh/smoother": "DIC",
+                          "solvers/p_rghFinal/solver": "GAMG", "solvers/p_rghFinal/smoother": "DIC"},
 }
 
 STEP = re.compile(r"^Time = (\S+)$")
