@@ -402,6 +402,7 @@ def main():
         report("warm-up (new settings, from the bed)", steps, cpu_total, time.monotonic() - start, n_cells, study,
                max_delta_t, thermal)
         walls = {}   # (variant, round, ranks): (steps, wall seconds of its steps)
+        layers = {ranks: make_layer(os.path.join(work, "layer-np%d" % ranks), ranks=ranks) for ranks in args.ranks}
         for round in range(1, args.pairs + 1):
             for name, build, settings in variants:
                 for ranks in args.ranks:
@@ -413,13 +414,13 @@ def main():
                     set_entries(case, {"system/controlDict": {"endTime": number(end), "writeInterval": number(end)}})
                     if args.warm_up_from:
                         # A kept warm-up has its own run's scan, solution settings and time-step controls.
-                        write_scan_path(case, make_layer(os.path.join(work, "layer"), ranks=1), span)
+                        write_scan_path(case, layers[ranks], span)
                         for file in ("fvSchemes", "fvSolution"):
                             shutil.copy(os.path.join(study["cfdTemplate"], "system", file),
                                         os.path.join(case, "system"))
                         set_entries(case, {"system/controlDict": template_step_controls(study["cfdTemplate"])})
                     set_entries(case, settings)
-                    layer = make_layer(os.path.join(work, "layer-np%d" % ranks), ranks=ranks)
+                    layer = layers[ranks]
                     if ranks > 1:
                         layer.decompose(case)
                     start = time.monotonic()

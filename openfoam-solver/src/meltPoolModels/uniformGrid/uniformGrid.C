@@ -21,8 +21,6 @@ Foam::uniformGrid::uniformGrid
     active_(false),
     side_(side::hold),
     gridIndex_(mesh.nCells()),
-    lo_(labelMax),
-    hi_(-1),
     boxes_(Pstream::nProcs())
 {
     const pointField& points = mesh.points();
@@ -106,6 +104,12 @@ Foam::uniformGrid::uniformGrid
             << " cells: use " << instead.c_str() << exit(FatalError);
     }
 
+    FixedList<label, 6>& box = boxes_[Pstream::myProcNo()];
+    for (direction d = 0; d < 3; ++d)
+    {
+        box[d] = labelMax;
+        box[3 + d] = -1;
+    }
     label offGrid = -1;
     forAll(mesh.cellCentres(), celli)
     {
@@ -123,15 +127,9 @@ Foam::uniformGrid::uniformGrid
         gridIndex_[celli] = ijk[0] + n_[0]*(ijk[1] + n_[1]*ijk[2]);
         for (direction d = 0; d < 3; ++d)
         {
-            lo_[d] = min(lo_[d], ijk[d]);
-            hi_[d] = max(hi_[d], ijk[d]);
+            box[d] = min(box[d], ijk[d]);
+            box[3 + d] = max(box[3 + d], ijk[d]);
         }
-    }
-    FixedList<label, 6>& box = boxes_[Pstream::myProcNo()];
-    for (direction d = 0; d < 3; ++d)
-    {
-        box[d] = lo_[d];
-        box[3 + d] = hi_[d];
     }
     Pstream::gatherList(boxes_);
     Pstream::scatterList(boxes_);
@@ -262,8 +260,9 @@ bool Foam::uniformGrid::within
 
 Foam::labelList Foam::uniformGrid::around(const direction d, const label reach) const
 {
-    if (lo_[d] > hi_[d]) return labelList();
-    const label lo = lo_[d] - reach, hi = hi_[d] + reach;
+    const FixedList<label, 6>& box = boxes_[Pstream::myProcNo()];
+    if (box[d] > box[3 + d]) return labelList();
+    const label lo = box[d] - reach, hi = box[3 + d] + reach;
     if (hi - lo + 1 >= n_[d]) return identity(n_[d]);
     DynamicList<label> indices(hi - lo + 1);
     for (label i = lo; i <= hi; ++i)

@@ -56,8 +56,9 @@ private:
     FixedList<bool, 3> active_;     // not empty
     FixedList<side, 6> side_;       // 2 d + 0 at the minimum, + 1 at the maximum
     labelList gridIndex_;           // of every local cell
-    FixedList<label, 3> lo_, hi_;   // this rank's cells: lo_ <= (i, j, k) <= hi_
-    List<FixedList<label, 6>> boxes_;   // every rank's (lo_, hi_)
+    // Every rank's cells lie in its box: (lo, hi) per direction, the
+    // indices lo[d] <= i[d] <= hi[d] (lo > hi: a rank without cells).
+    List<FixedList<label, 6>> boxes_;
 
     // What gather() exchanges for one reach: per rank, the local cells
     // sent to it and the grid indices of the cells received from it.
