@@ -34,7 +34,7 @@ int main(int argc, char** argv)
                            + slack * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) / std::sqrt(3.0);
                 particles.push_back(p);
             }
-    const UniformGrid grid({0, 0, 0}, {nx * pitch, ny * pitch, nz * pitch}, 10 * um,
+    const CartesianGrid grid({0, 0, 0}, {nx * pitch, ny * pitch, nz * pitch}, 10 * um,
                            {false, true, false});
 
     // Alternate the two, three times each, and compare medians: the machine is noisy.

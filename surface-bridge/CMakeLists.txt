@@ -13,7 +13,7 @@ add_library(surface_bridge
     src/staged_directory.cpp
     src/stl.cpp
     src/top_surface.cpp
-    src/uniform_grid.cpp
+    src/cartesian_grid.cpp
     src/voxelise.cpp
     src/vtk_particles.cpp
 )

@@ -8,9 +8,10 @@
 #include "surface_bridge/staged_directory.hpp"
 #include "surface_bridge/stl.hpp"
 #include "surface_bridge/top_surface.hpp"
-#include "surface_bridge/uniform_grid.hpp"
+#include "surface_bridge/cartesian_grid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -109,11 +110,15 @@ std::string logExcerpt(const fs::path& logFile)
     return excerpt;
 }
 
-std::string where(const UniformGrid& grid, std::size_t cell)
+std::string where(const CartesianGrid& grid, std::size_t cell)
 {
     const auto nx = static_cast<std::size_t>(grid.cells(0)), ny = static_cast<std::size_t>(grid.cells(1));
-    const Eigen::Vector3d centre = grid.lower()
-        + grid.cellSize() * Eigen::Vector3d(cell % nx + 0.5, (cell / nx) % ny + 0.5, cell / (nx * ny) + 0.5);
+    const std::array<std::int64_t, 3> index{static_cast<std::int64_t>(cell % nx),
+                                            static_cast<std::int64_t>((cell / nx) % ny),
+                                            static_cast<std::int64_t>(cell / (nx * ny))};
+    Eigen::Vector3d centre;
+    for (int axis = 0; axis < 3; ++axis)
+        centre[axis] = grid.node(axis, index[axis]) + 0.5 * grid.width(axis, index[axis]);
     std::ostringstream text;   // 6 digits: a place for a reader
     text << "(" << centre.x() << " " << centre.y() << " " << centre.z() << ")";
     return text.str();
@@ -147,7 +152,7 @@ struct SolidMetal
 
 // The metal of the case at this time, checked to be there and solid.
 SolidMetal solidMetal(const std::vector<double>& alpha, const std::vector<double>& liquid,
-                      const UniformGrid& grid, double liquidThreshold, const std::string& atTime)
+                      const CartesianGrid& grid, double liquidThreshold, const std::string& atTime)
 {
     const auto mostMetal = std::max_element(alpha.begin(), alpha.end());
     if (*mostMetal < 0.5)
@@ -166,7 +171,7 @@ SolidMetal solidMetal(const std::vector<double>& alpha, const std::vector<double
             metal.maxLiquidFraction = liquidMetal;
             mostLiquid = cell;
         }
-        metal.volume += alpha[cell] * grid.cellVolume();
+        metal.volume += alpha[cell] * grid.cellVolume(static_cast<std::int64_t>(cell) / (grid.cells(0) * grid.cells(1)));
     }
     if (liquidCells > 0)
         throw InputError("the metal of " + atTime + " is still liquid: " + std::to_string(liquidCells)
@@ -229,8 +234,7 @@ void runSample(const CLI::App& verb, const SampleOptions& options, std::ostream&
 
     const VoxelisedGrid voxelised = readVoxelisedGrid(caseDir);
     const std::vector<double>& b = voxelised.bounds;
-    const UniformGrid grid({b[0], b[2], b[4]}, {b[1], b[3], b[5]}, voxelised.cellSize,
-                           {false, periodic == "y", false});
+    const CartesianGrid grid = voxelised.grid({false, periodic == "y", false});
     const PlatformWindow window{b[0], b[1], b[2], b[3]};
     const double pixel = verb.count("--pixel") ? options.pixel : 0.5 * grid.cellSize();
     pixelsAcross(window.xMax - window.xMin, pixel);

@@ -19,13 +19,20 @@ const char* const description =
     "constant/voxeliseSummary, system/metalVolume for `postProcess -func metalVolume`) whose\n"
     "alpha.metal is the exact metal volume fraction of every cell: the spheres of the last\n"
     "snapshot of the LIGGGHTS text dump (columns id type x y z radius, by name) plus a flat\n"
-    "floor solid below --floor-height, or the solid of the case below (--solid-below).";
+    "floor solid below --floor-height, or the solid of the case below (--solid-below).\n"
+    "With --uniform-band the cells are graded along z: uniform cells of --cell-size in the\n"
+    "band (where metal can melt, move or land), growing by --expansion-ratio up to\n"
+    "--max-cell-size below and above it; over --solid-below the band also reaches every\n"
+    "cell of the case below whose metal is not pure (alpha in (1e-3, 1 - 1e-3)), so that\n"
+    "coarse cells start all solid or all gas. constant/voxeliseSummary then lists zNodes.";
 
 struct VoxeliseOptions
 {
     std::string dump, out, solidBelow;
-    std::vector<double> bounds;
+    std::vector<double> bounds, uniformBand;
     double cellSize = 1e-5;
+    double expansionRatio = 1.5;
+    double maxCellSize = 5e-5;
     double floorHeight = 0.0;
     std::string periodic = "y";
     double temperature = 298.0;
@@ -59,7 +66,7 @@ long availableMemoryBytes()
 }
 
 // The field lives once as numbers and once as text while it is written.
-void checkMemory(const UniformGrid& grid)
+void checkMemory(const CartesianGrid& grid)
 {
     constexpr double bytesPerCell = 8.0 + 24.0;
     const double needed = bytesPerCell * static_cast<double>(grid.cellCount());
@@ -86,15 +93,20 @@ std::string boundsEntry(const std::vector<double>& bounds)
     return text + ")";
 }
 
-// alpha.metal of the latest time of a case this verb wrote, checked against
-// the grid from that case's own summary.
-std::vector<double> solidOfPreviousCase(const std::filesystem::path& previousCase,
-                                        const std::vector<double>& bounds, const UniformGrid& grid)
+// A case this verb wrote and a solver ran: its grid and alpha.metal of its latest time.
+struct PreviousCase
+{
+    CartesianGrid grid;
+    std::vector<double> alpha;
+};
+
+PreviousCase readPreviousCase(const std::filesystem::path& previousCase, const std::vector<double>& bounds,
+                              double cellSize, const std::array<bool, 3>& periodic)
 {
     const VoxelisedGrid previous = readVoxelisedGrid(previousCase);
     const std::vector<double>& p = previous.bounds;
-    const double tolerance = 1e-6 * grid.cellSize();
-    const bool sameColumns = std::abs(previous.cellSize - grid.cellSize()) < 1e-9 * grid.cellSize()
+    const double tolerance = 1e-6 * cellSize;
+    const bool sameColumns = std::abs(previous.cellSize - cellSize) < 1e-9 * cellSize
                           && std::abs(p[0] - bounds[0]) < tolerance
                           && std::abs(p[1] - bounds[1]) < tolerance
                           && std::abs(p[2] - bounds[2]) < tolerance
@@ -104,17 +116,37 @@ std::vector<double> solidOfPreviousCase(const std::filesystem::path& previousCas
     if (!sameColumns)
         throw InputError("the case '" + previousCase.string() + "' (bounds " + boundsEntry(p)
                          + ", cell size " + formatNumber(previous.cellSize) + ") does not lie below the new one (bounds "
-                         + boundsEntry(bounds) + ", cell size " + formatNumber(grid.cellSize())
+                         + boundsEntry(bounds) + ", cell size " + formatNumber(cellSize)
                          + "): --solid-below needs the same x, y bounds, cell size and bottom");
-    const auto layers = static_cast<std::size_t>(std::llround((p[5] - p[4]) / previous.cellSize));
-    const auto cells = static_cast<std::size_t>(grid.cells(0) * grid.cells(1)) * layers;
-    return readScalarInternalField(latestTimeDirectory(previousCase) / "alpha.metal", cells);
+    CartesianGrid grid = previous.grid(periodic);
+    std::vector<double> alpha = readScalarInternalField(latestTimeDirectory(previousCase) / "alpha.metal",
+                                                        static_cast<std::size_t>(grid.cellCount()));
+    return {std::move(grid), std::move(alpha)};
+}
+
+// The z grading of the options, its band widened to the mixed cells of the case below.
+std::optional<ZGrading> zGrading(const VoxeliseOptions& options, const std::optional<PreviousCase>& below)
+{
+    if (options.uniformBand.empty())
+        return std::nullopt;
+    ZGrading grading{options.uniformBand[0], options.uniformBand[1], options.expansionRatio, options.maxCellSize};
+    if (below)
+        if (const auto mixed = mixedExtent(below->grid, below->alpha, 1e-3))
+        {
+            // Out to the uniform lattice's nodes, so the band stays whole cells.
+            const double h = options.cellSize, bottom = options.bounds[4];
+            grading.bandBottom = std::min(grading.bandBottom, bottom + h * std::floor((mixed->first - bottom) / h + 1e-6));
+            grading.bandTop = std::max(grading.bandTop, bottom + h * std::ceil((mixed->second - bottom) / h - 1e-6));
+        }
+    return grading;
 }
 
 void runVoxelise(const CLI::App& verb, const VoxeliseOptions& options, std::ostream& out)
 {
     const std::filesystem::path dumpFile = options.dump;
     const std::filesystem::path caseDir = options.out;
+    if (options.uniformBand.empty() && (verb.count("--expansion-ratio") || verb.count("--max-cell-size")))
+        usageError(verb, "--expansion-ratio and --max-cell-size grade the cells only with --uniform-band ZLO ZHI");
     const double cellSize = options.cellSize;
     const std::optional<double> floorHeight
         = verb.count("--floor-height") ? std::optional<double>(options.floorHeight) : std::nullopt;
@@ -129,14 +161,21 @@ void runVoxelise(const CLI::App& verb, const VoxeliseOptions& options, std::ostr
         usageError(verb, "give either --floor-height or --solid-below, not both");
 
     const std::vector<double>& b = options.bounds;
-    const UniformGrid grid({b[0], b[2], b[4]}, {b[1], b[3], b[5]}, cellSize, parsePeriodic(options.periodic, verb));
+    const std::array<bool, 3> periodic = parsePeriodic(options.periodic, verb);
+    if (!options.uniformBand.empty() && !(options.uniformBand[0] < options.uniformBand[1]))
+        usageError(verb, "--uniform-band takes ZLO ZHI with ZLO < ZHI");
+    const std::optional<PreviousCase> below
+        = solidBelow ? std::optional<PreviousCase>(readPreviousCase(*solidBelow, b, cellSize, periodic)) : std::nullopt;
+    const std::optional<ZGrading> grading = zGrading(options, below);
+    const CartesianGrid grid({b[0], b[2], b[4]}, {b[1], b[3], b[5]}, cellSize, periodic,
+                             grading ? gradedZNodes(b[4], b[5], cellSize, *grading) : std::vector<double>{});
     checkMemory(grid);
     StagedDirectory staged(caseDir, options.overwrite);
 
     const DumpSnapshot snapshot = readLastSnapshot(dumpFile);
     MetalFraction metal = voxelise(snapshot.particles, grid, floorHeight);
-    if (solidBelow)
-        addSolidBelow(metal, grid, solidOfPreviousCase(*solidBelow, b, grid));
+    if (below)
+        addSolidBelow(metal, grid, below->grid, below->alpha);
     const VoxeliseReport& report = metal.report;
     if (report.metalVolume <= 0.0)
         throw InputError("the window (" + formatNumber(b[0]) + " " + formatNumber(b[1]) + ", "
@@ -156,6 +195,9 @@ void runVoxelise(const CLI::App& verb, const VoxeliseOptions& options, std::ostr
         {"bounds", boundsEntry(b)},
         {"cellSize", formatNumber(cellSize)},
         {"cells", std::to_string(grid.cellCount())},
+        {"cellsZ", std::to_string(grid.cells(2))},
+        {"uniformBand", grading ? "(" + formatNumber(grading->bandBottom) + " " + formatNumber(grading->bandTop) + ")"
+                                : std::string("none")},
         {"floorHeight", floorHeight ? formatNumber(*floorHeight) : "none"},
         {"solidBelow", solidBelow ? quoted(std::filesystem::absolute(*solidBelow).string()) : "none"},
         {"particles", std::to_string(report.particles)},
@@ -169,7 +211,15 @@ void runVoxelise(const CLI::App& verb, const VoxeliseOptions& options, std::ostr
         {"solidBelowVolume", formatNumber(report.solidBelowVolume)},
         {"metalVolume", formatNumber(report.metalVolume)},
     };
-    writer.writeDictionary("constant/voxeliseSummary", summary);
+    std::vector<std::pair<std::string, std::string>> summaryFile = summary;
+    if (grid.graded())
+    {
+        std::string nodes = "(";
+        for (const double z : grid.nodes(2))
+            nodes += (nodes.size() > 1 ? " " : "") + formatNumber(z);
+        summaryFile.emplace_back("zNodes", nodes + ")");
+    }
+    writer.writeDictionary("constant/voxeliseSummary", summaryFile);
     // `postProcess -func metalVolume` integrates alpha.metal with OpenFOAM's own tools.
     writer.writeDictionary("system/metalVolume", {{"type", "volFieldValue"},
                                                   {"libs", "(\"libfieldFunctionObjects.so\")"},
@@ -197,12 +247,22 @@ void addVoxeliseCommand(CLI::App& app, std::ostream& out)
     verb->add_option("--bounds", options->bounds,
                      "XMIN XMAX YMIN YMAX ZMIN ZMAX: the CFD window in metres; each extent a whole number of cells")
         ->expected(6)->required();
-    verb->add_option("--cell-size", options->cellSize, "uniform cell size in metres")->capture_default_str();
+    verb->add_option("--cell-size", options->cellSize, "cell size in metres (of the uniform band if graded)")->capture_default_str();
     verb->add_option("--floor-height", options->floorHeight, "top of the solid floor in metres (default: no floor)");
     verb->add_option("--solid-below", options->solidBelow,
                      "instead of a floor, the metal of a case this verb wrote and a solver ran (the previous "
-                     "layer): alpha.metal of its latest time, cell for cell; same x, y bounds, cell size and "
-                     "bottom, fewer or as many cells up; particles add to it, never above 1 (default: none)");
+                     "layer): alpha.metal of its latest time, cell for cell by the overlap along z (its grid may be "
+                     "graded otherwise than this one); same x, y bounds, cell size and bottom, a top no higher; particles add to it, never above 1 (default: none)");
+    verb->add_option("--uniform-band", options->uniformBand,
+                     "ZLO ZHI: grade the cells along z, uniform --cell-size cells only from ZLO to ZHI (metres, "
+                     "whole cells from the window's bottom; clipped to the window) (default: uniform throughout)")
+        ->expected(2);
+    verb->add_option("--expansion-ratio", options->expansionRatio,
+                     "with --uniform-band: the largest ratio of neighbouring cells' heights, > 1")
+        ->capture_default_str();
+    verb->add_option("--max-cell-size", options->maxCellSize,
+                     "with --uniform-band: the largest cell height in metres, >= --cell-size")
+        ->capture_default_str();
     verb->add_option("--periodic", options->periodic,
                      "periodic directions, e.g. y, xy or none; a particle crossing a periodic boundary "
                      "contributes on both sides")->capture_default_str();

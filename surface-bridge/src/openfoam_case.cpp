@@ -4,6 +4,7 @@
 
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -17,28 +18,59 @@ struct Patch
     std::string name;
     std::string type;
     std::string neighbour;
-    std::array<int, 4> vertices;   // outward-facing, blockMesh vertex numbering
+    std::vector<std::array<int, 4>> faces;   // outward-facing, blockMesh vertex numbering
 };
 
-// Vertices 0-3 are the bottom face (x0y0, x1y0, x1y1, x0y1), 4-7 the top.
-std::vector<Patch> patches(const UniformGrid& grid)
+// The grid's blocks, stacked along z: each run of cells of one height is a
+// block, so that every z node of the grid is a vertex and blockMesh makes the
+// grid's cells exactly (a uniform grid is one block). The boundaries of the
+// runs, as indices of z nodes.
+std::vector<std::int64_t> blockLevels(const CartesianGrid& grid)
 {
-    const std::array<std::array<int, 4>, 6> faces{{{0, 4, 7, 3}, {2, 6, 5, 1}, {1, 5, 4, 0},
-                                                   {3, 7, 6, 2}, {0, 3, 2, 1}, {4, 5, 6, 7}}};
+    std::vector<std::int64_t> levels{0};
+    const double tolerance = 1e-9 * grid.cellSize();
+    for (std::int64_t k = 1; k < grid.cells(2); ++k)
+        if (std::abs(grid.width(2, k) - grid.width(2, k - 1)) > tolerance)
+            levels.push_back(k);
+    levels.push_back(grid.cells(2));
+    return levels;
+}
+
+// Vertices 4l .. 4l + 3 are level l's corners (x0y0, x1y0, x1y1, x0y1);
+// block b lies between levels b and b + 1.
+std::vector<Patch> patches(const CartesianGrid& grid)
+{
+    const int blocks = static_cast<int>(blockLevels(grid).size()) - 1;
+    const std::array<std::array<int, 4>, 4> sides{{{0, 4, 7, 3}, {2, 6, 5, 1}, {1, 5, 4, 0}, {3, 7, 6, 2}}};
+    auto offset = [](std::array<int, 4> face, int by) {
+        for (int& vertex : face)
+            vertex += by;
+        return face;
+    };
     std::vector<Patch> result;
     for (int axis = 0; axis < 3; ++axis)
     {
+        std::array<std::vector<std::array<int, 4>>, 2> faces;
+        if (axis < 2)
+            for (int b = 0; b < blocks; ++b)
+                for (int end = 0; end < 2; ++end)
+                    faces[end].push_back(offset(sides[2 * axis + end], 4 * b));
+        else
+        {
+            faces[0].push_back({0, 3, 2, 1});
+            faces[1].push_back(offset({4, 5, 6, 7}, 4 * (blocks - 1)));
+        }
         const std::string lower = std::string(1, "xyz"[axis]) + "Min";
         const std::string upper = std::string(1, "xyz"[axis]) + "Max";
         if (grid.periodic(axis))
         {
-            result.push_back({lower, "cyclic", upper, faces[2 * axis]});
-            result.push_back({upper, "cyclic", lower, faces[2 * axis + 1]});
+            result.push_back({lower, "cyclic", upper, faces[0]});
+            result.push_back({upper, "cyclic", lower, faces[1]});
         }
         else
         {
-            result.push_back({lower, axis == 2 ? "wall" : "patch", "", faces[2 * axis]});
-            result.push_back({upper, "patch", "", faces[2 * axis + 1]});
+            result.push_back({lower, axis == 2 ? "wall" : "patch", "", faces[0]});
+            result.push_back({upper, "patch", "", faces[1]});
         }
     }
     return result;
@@ -78,7 +110,7 @@ std::string formatNumber(double value)
     return text;
 }
 
-OpenFoamCaseWriter::OpenFoamCaseWriter(fs::path caseDir, std::string caseName, UniformGrid grid)
+OpenFoamCaseWriter::OpenFoamCaseWriter(fs::path caseDir, std::string caseName, CartesianGrid grid)
     : caseDir_(std::move(caseDir)), caseName_(std::move(caseName)), grid_(std::move(grid))
 {
 }
@@ -87,25 +119,36 @@ void OpenFoamCaseWriter::writeMeshAndSystem() const
 {
     const Eigen::Vector3d lo = grid_.lower();
     const Eigen::Vector3d hi = grid_.upper();
+    const std::vector<std::int64_t> levels = blockLevels(grid_);
     std::ostringstream mesh;
     mesh << header("dictionary", "system", "blockMeshDict") << "scale 1;\n\nvertices\n(\n";
-    for (int corner : {0, 1, 3, 2, 4, 5, 7, 6})
+    for (const std::int64_t level : levels)
+        for (const int corner : {0, 1, 3, 2})
+        {
+            // blockMesh order: (x0 y0) (x1 y0) (x1 y1) (x0 y1) on each level.
+            const bool ux = corner & 1, uy = corner & 2;
+            mesh << "    (" << formatNumber(ux ? hi.x() : lo.x()) << ' ' << formatNumber(uy ? hi.y() : lo.y())
+                 << ' ' << formatNumber(grid_.node(2, level)) << ")\n";
+        }
+    mesh << ");\n\nblocks\n(\n";
+    for (std::size_t b = 0; b + 1 < levels.size(); ++b)
     {
-        // blockMesh order: (x0 y0) (x1 y0) (x1 y1) (x0 y1) on each level.
-        const bool ux = corner & 1, uy = corner & 2, uz = corner & 4;
-        mesh << "    (" << formatNumber(ux ? hi.x() : lo.x()) << ' '
-             << formatNumber(uy ? hi.y() : lo.y()) << ' ' << formatNumber(uz ? hi.z() : lo.z())
-             << ")\n";
+        mesh << "    hex (";
+        for (int vertex = 0; vertex < 8; ++vertex)
+            mesh << (vertex ? " " : "") << 4 * b + vertex;
+        mesh << ") (" << grid_.cells(0) << ' ' << grid_.cells(1) << ' ' << levels[b + 1] - levels[b]
+             << ") simpleGrading (1 1 1)\n";
     }
-    mesh << ");\n\nblocks\n(\n    hex (0 1 2 3 4 5 6 7) (" << grid_.cells(0) << ' ' << grid_.cells(1)
-         << ' ' << grid_.cells(2) << ") simpleGrading (1 1 1)\n);\n\nedges ();\n\nboundary\n(\n";
+    mesh << ");\n\nedges ();\n\nboundary\n(\n";
     for (const Patch& patch : patches(grid_))
     {
         mesh << "    " << patch.name << "\n    {\n        type " << patch.type << ";\n";
         if (!patch.neighbour.empty())
             mesh << "        neighbourPatch " << patch.neighbour << ";\n";
-        mesh << "        faces ((" << patch.vertices[0] << ' ' << patch.vertices[1] << ' '
-             << patch.vertices[2] << ' ' << patch.vertices[3] << "));\n    }\n";
+        mesh << "        faces (";
+        for (const std::array<int, 4>& face : patch.faces)
+            mesh << "(" << face[0] << ' ' << face[1] << ' ' << face[2] << ' ' << face[3] << ")";
+        mesh << ");\n    }\n";
     }
     mesh << ");\n\nmergePatchPairs ();\n";
     writeFile(caseDir_ / "system" / "blockMeshDict", mesh.str());

@@ -88,13 +88,28 @@ VoxelisedGrid readVoxelisedGrid(const fs::path& caseDir)
     if (list.size() != 8 || !list.front().isPunctuation('(') || !list.back().isPunctuation(')'))
         throw syntaxError(bounds.position, "bounds must be (xMin xMax yMin yMax zMin zMax), found `"
                                            + bounds.valueText() + "`");
-    VoxelisedGrid grid{std::vector<double>(6), 0.0};
+    VoxelisedGrid grid{std::vector<double>(6), 0.0, {}};
     for (std::size_t i = 0; i < 6; ++i)
         grid.bounds[i] = numberOf(list[i + 1], "bounds");
     if (cellSize.value.size() != 1 || !((grid.cellSize = numberOf(cellSize.value[0], "cellSize")) > 0.0))
         throw syntaxError(cellSize.position, "cellSize must be one positive number, found `"
                                              + cellSize.valueText() + "`");
+    if (const FoamEntry* zNodes = summary.find("zNodes"))
+    {
+        const std::vector<FoamToken>& nodes = zNodes->value;
+        if (nodes.size() < 4 || !nodes.front().isPunctuation('(') || !nodes.back().isPunctuation(')'))
+            throw syntaxError(zNodes->position, "zNodes must be a list (z0 z1 ...) of the graded grid's z nodes, "
+                                                "found `" + zNodes->valueText() + "`");
+        for (std::size_t i = 1; i + 1 < nodes.size(); ++i)
+            grid.zNodes.push_back(numberOf(nodes[i], "zNodes"));
+    }
     return grid;
+}
+
+CartesianGrid VoxelisedGrid::grid(const std::array<bool, 3>& periodic) const
+{
+    const std::vector<double>& b = bounds;
+    return CartesianGrid({b[0], b[2], b[4]}, {b[1], b[3], b[5]}, cellSize, periodic, zNodes);
 }
 
 namespace {

@@ -18,17 +18,15 @@ struct IndexRange
     std::int64_t last;
 };
 
-IndexRange touchedCells(const UniformGrid& grid, int axis, double from, double to)
+IndexRange touchedCells(const CartesianGrid& grid, int axis, double from, double to)
 {
-    const double h = grid.cellSize();
-    const auto first = static_cast<std::int64_t>(std::floor((from - grid.lower()[axis]) / h));
-    const auto last = static_cast<std::int64_t>(std::floor((to - grid.lower()[axis]) / h));
-    return {std::max<std::int64_t>(first, 0), std::min(last, grid.cells(axis) - 1)};
+    return {std::max<std::int64_t>(grid.cellAt(axis, from), 0),
+            std::min(grid.cellAt(axis, to), grid.cells(axis) - 1)};
 }
 
 // Offsets of the periodic images of a sphere (itself included) that reach
 // into the grid.
-std::vector<Eigen::Vector3d> periodicImages(const UniformGrid& grid, const Eigen::Vector3d& centre,
+std::vector<Eigen::Vector3d> periodicImages(const CartesianGrid& grid, const Eigen::Vector3d& centre,
                                             double radius)
 {
     std::vector<Eigen::Vector3d> images{centre};
@@ -53,7 +51,7 @@ std::vector<Eigen::Vector3d> periodicImages(const UniformGrid& grid, const Eigen
     return images;
 }
 
-Eigen::Vector3d wrapIntoPeriodicDirections(const UniformGrid& grid, Eigen::Vector3d position)
+Eigen::Vector3d wrapIntoPeriodicDirections(const CartesianGrid& grid, Eigen::Vector3d position)
 {
     for (int axis = 0; axis < 3; ++axis)
     {
@@ -71,7 +69,7 @@ Eigen::Vector3d wrapIntoPeriodicDirections(const UniformGrid& grid, Eigen::Vecto
 // Adds one sphere's volume to the cells it touches, computing each orthant
 // volume once per grid node and sharing it between the eight cells around
 // the node. Returns the volume added.
-double addSphere(const UniformGrid& grid, const Eigen::Vector3d& centre, double radius,
+double addSphere(const CartesianGrid& grid, const Eigen::Vector3d& centre, double radius,
                  double floorHeight, std::vector<double>& cellVolume, std::vector<double>& nodeCache)
 {
     const double bottom = std::max(centre.z() - radius, floorHeight);
@@ -124,7 +122,7 @@ double addSphere(const UniformGrid& grid, const Eigen::Vector3d& centre, double 
 
 } // namespace
 
-MetalFraction voxelise(const std::vector<Particle>& particles, const UniformGrid& grid,
+MetalFraction voxelise(const std::vector<Particle>& particles, const CartesianGrid& grid,
                        std::optional<double> floorHeight)
 {
     MetalFraction result;
@@ -156,11 +154,10 @@ MetalFraction voxelise(const std::vector<Particle>& particles, const UniformGrid
             ++report.particlesOutside;
     }
 
-    const double cellVolume = grid.cellVolume();
-    const double h = grid.cellSize();
     for (std::int64_t k = 0; k < grid.cells(2); ++k)
     {
-        const double floorFraction = std::clamp((floorTop - grid.node(2, k)) / h, 0.0, 1.0);
+        const double cellVolume = grid.cellVolume(k);
+        const double floorFraction = std::clamp((floorTop - grid.node(2, k)) / grid.width(2, k), 0.0, 1.0);
         report.floorVolume += floorFraction * cellVolume * grid.cells(0) * grid.cells(1);
         const std::int64_t first = grid.cellIndex(0, 0, k);
         const std::int64_t end = first + grid.cells(0) * grid.cells(1);
@@ -176,27 +173,70 @@ MetalFraction voxelise(const std::vector<Particle>& particles, const UniformGrid
     return result;
 }
 
-void addSolidBelow(MetalFraction& metal, const UniformGrid& grid,
+void addSolidBelow(MetalFraction& metal, const CartesianGrid& grid, const CartesianGrid& below,
                    const std::vector<double>& solidFraction)
 {
+    const double tolerance = 1e-6 * grid.cellSize();
+    bool sameColumns = below.cells(0) == grid.cells(0) && below.cells(1) == grid.cells(1)
+                    && std::abs(below.lower().z() - grid.lower().z()) < tolerance
+                    && below.upper().z() <= grid.upper().z() + tolerance;
+    for (int axis = 0; axis < 2 && sameColumns; ++axis)
+        for (std::int64_t i = 0; i <= grid.cells(axis) && sameColumns; ++i)
+            sameColumns = std::abs(below.node(axis, i) - grid.node(axis, i)) < tolerance;
+    if (!sameColumns)
+        throw InputError("the solid below does not lie below the new grid: it needs the same x, y cells and "
+                         "bottom and a top no higher than the new one's");
+    if (solidFraction.size() != static_cast<std::size_t>(below.cellCount()))
+        throw InputError("the solid below has " + std::to_string(solidFraction.size()) + " cells, not the "
+                         + std::to_string(below.cellCount()) + " of its grid");
     const auto layerCells = static_cast<std::size_t>(grid.cells(0) * grid.cells(1));
-    if (solidFraction.size() > metal.alpha.size() || solidFraction.size() % layerCells != 0)
-        throw InputError("the solid below has " + std::to_string(solidFraction.size())
-                         + " cells, which is not a whole number of the grid's horizontal layers of "
-                         + std::to_string(layerCells) + " cells up to its "
-                         + std::to_string(metal.alpha.size()) + " cells");
-    const double cellVolume = grid.cellVolume();
     VoxeliseReport& report = metal.report;
-    for (std::size_t cell = 0; cell < solidFraction.size(); ++cell)
+    // Each new cell takes the solid of the old cells of its column by the
+    // share of its height they overlap: the metal volume is kept exactly.
+    std::int64_t first = 0;
+    for (std::int64_t k = 0; k < grid.cells(2); ++k)
     {
-        const double solid = std::clamp(solidFraction[cell], 0.0, 1.0);
-        const double fraction = metal.alpha[cell] + solid;
-        const double kept = std::min(fraction, 1.0);
-        report.solidBelowVolume += solid * cellVolume;
-        report.overlapExcessVolume += (fraction - kept) * cellVolume;
-        report.metalVolume += (kept - metal.alpha[cell]) * cellVolume;
-        metal.alpha[cell] = kept;
+        const double zLow = grid.node(2, k), zHigh = grid.node(2, k + 1);
+        while (first < below.cells(2) && below.node(2, first + 1) <= zLow)
+            ++first;
+        for (std::int64_t m = first; m < below.cells(2) && below.node(2, m) < zHigh; ++m)
+        {
+            const double overlap = std::min(zHigh, below.node(2, m + 1)) - std::max(zLow, below.node(2, m));
+            if (overlap <= 0.0)
+                continue;
+            const double share = overlap / grid.width(2, k);
+            for (std::size_t column = 0; column < layerCells; ++column)
+            {
+                const double solid = std::clamp(solidFraction[m * layerCells + column], 0.0, 1.0) * share;
+                double& alpha = metal.alpha[k * layerCells + column];
+                const double kept = std::min(alpha + solid, 1.0);
+                report.solidBelowVolume += solid * grid.cellVolume(k);
+                report.overlapExcessVolume += (alpha + solid - kept) * grid.cellVolume(k);
+                report.metalVolume += (kept - alpha) * grid.cellVolume(k);
+                alpha = kept;
+            }
+        }
     }
+}
+
+std::optional<std::pair<double, double>> mixedExtent(const CartesianGrid& grid, const std::vector<double>& alpha,
+                                                     double pureTolerance)
+{
+    const auto layerCells = static_cast<std::size_t>(grid.cells(0) * grid.cells(1));
+    std::optional<std::pair<double, double>> extent;
+    for (std::int64_t k = 0; k < grid.cells(2); ++k)
+    {
+        const auto begin = alpha.begin() + k * layerCells;
+        const bool mixed = std::any_of(begin, begin + layerCells, [&](double a) {
+            return a > pureTolerance && a < 1.0 - pureTolerance;
+        });
+        if (!mixed)
+            continue;
+        if (!extent)
+            extent = std::make_pair(grid.node(2, k), grid.node(2, k + 1));
+        extent->second = grid.node(2, k + 1);
+    }
+    return extent;
 }
 
 } // namespace surface_bridge

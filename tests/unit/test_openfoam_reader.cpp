@@ -38,7 +38,7 @@ std::string binaryField(const std::vector<double>& values)
 TEST(OpenFoamReader, ReadsBackWhatTheWriterWrites)
 {
     TemporaryDirectory dir;
-    const UniformGrid grid({0, 0, 0}, {3e-5, 2e-5, 1e-5}, 1e-5, {false, true, false});
+    const CartesianGrid grid({0, 0, 0}, {3e-5, 2e-5, 1e-5}, 1e-5, {false, true, false});
     const std::vector<double> values{0.0, 1.0, 0.25, 1.0 / 3.0, 1e-300, 0.999999999999};
     const OpenFoamCaseWriter writer(dir.path(), "case", grid);
     writer.writeField("alpha.metal", "[0 0 0 0 0 0 0]", values);

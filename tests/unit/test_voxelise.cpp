@@ -13,9 +13,9 @@ namespace {
 
 constexpr double um = 1e-6;
 
-UniformGrid window(std::array<bool, 3> periodic = {false, true, false})
+CartesianGrid window(std::array<bool, 3> periodic = {false, true, false})
 {
-    return UniformGrid({0, 0, -50 * um}, {300 * um, 200 * um, 150 * um}, 10 * um, periodic);
+    return CartesianGrid({0, 0, -50 * um}, {300 * um, 200 * um, 150 * um}, 10 * um, periodic);
 }
 
 Particle sphere(double x, double y, double z, double r)
@@ -26,18 +26,22 @@ Particle sphere(double x, double y, double z, double r)
     return p;
 }
 
-double fractionSum(const MetalFraction& metal, const UniformGrid& grid)
+double fractionSum(const MetalFraction& metal, const CartesianGrid& grid)
 {
-    return std::accumulate(metal.alpha.begin(), metal.alpha.end(), 0.0) * grid.cellVolume();
+    const std::int64_t layer = grid.cells(0) * grid.cells(1);
+    double volume = 0.0;
+    for (std::size_t cell = 0; cell < metal.alpha.size(); ++cell)
+        volume += metal.alpha[cell] * grid.cellVolume(static_cast<std::int64_t>(cell) / layer);
+    return volume;
 }
 
 } // namespace
 
-TEST(UniformGrid, BoundsMustBeAWholeNumberOfCells)
+TEST(CartesianGrid, BoundsMustBeAWholeNumberOfCells)
 {
-    EXPECT_THROW(UniformGrid({0, 0, 0}, {105e-6, 1e-4, 1e-4}, 1e-5, {}), InputError);
-    EXPECT_THROW(UniformGrid({0, 0, 0}, {0, 1e-4, 1e-4}, 1e-5, {}), InputError);
-    const UniformGrid grid({0, 0, 0}, {3e-4, 2e-4, 1e-4}, 1e-5, {});
+    EXPECT_THROW(CartesianGrid({0, 0, 0}, {105e-6, 1e-4, 1e-4}, 1e-5, {}), InputError);
+    EXPECT_THROW(CartesianGrid({0, 0, 0}, {0, 1e-4, 1e-4}, 1e-5, {}), InputError);
+    const CartesianGrid grid({0, 0, 0}, {3e-4, 2e-4, 1e-4}, 1e-5, {});
     EXPECT_EQ(grid.cells(0), 30);
     EXPECT_EQ(grid.cells(1), 20);
     EXPECT_EQ(grid.cells(2), 10);
@@ -46,7 +50,7 @@ TEST(UniformGrid, BoundsMustBeAWholeNumberOfCells)
 
 TEST(Voxelise, MetalVolumeIsSpheresPlusFloor)
 {
-    const UniformGrid grid = window();
+    const CartesianGrid grid = window();
     const std::vector<Particle> particles{sphere(100, 100, 40, 16), sphere(153, 101, 30, 22.5),
                                           sphere(200, 50, 60, 10)};
     const MetalFraction metal = voxelise(particles, grid, 0.0);
@@ -64,7 +68,7 @@ TEST(Voxelise, MetalVolumeIsSpheresPlusFloor)
 
 TEST(Voxelise, FloorBetweenNodesFillsPartOfItsCells)
 {
-    const UniformGrid grid = window();
+    const CartesianGrid grid = window();
     const MetalFraction metal = voxelise({}, grid, 3 * um);
     EXPECT_NEAR(metal.alpha[grid.cellIndex(4, 4, 5)], 0.3, 1e-12);   // cell from 0 to 10 um
     EXPECT_EQ(metal.alpha[grid.cellIndex(4, 4, 4)], 1.0);
@@ -73,7 +77,7 @@ TEST(Voxelise, FloorBetweenNodesFillsPartOfItsCells)
 
 TEST(Voxelise, SphereInTheFloorIsNotCountedTwice)
 {
-    const UniformGrid grid = window();
+    const CartesianGrid grid = window();
     const Particle p = sphere(100, 100, 5, 16);   // 11 um of it below z = 0
     const MetalFraction metal = voxelise({p}, grid, 0.0);
     const double below = sphereVolumeBelow(p.position.z(), p.radius, 0.0);
@@ -85,7 +89,7 @@ TEST(Voxelise, SphereInTheFloorIsNotCountedTwice)
 
 TEST(Voxelise, ParticleAcrossThePeriodicBoundaryCountsOnBothSides)
 {
-    const UniformGrid grid = window();
+    const CartesianGrid grid = window();
     const Particle p = sphere(100, 195, 60, 16);
     const MetalFraction metal = voxelise({p}, grid, std::nullopt);
     EXPECT_NEAR(metal.report.metalVolume / sphereVolume(p.radius), 1.0, 1e-12);
@@ -96,7 +100,7 @@ TEST(Voxelise, ParticleAcrossThePeriodicBoundaryCountsOnBothSides)
 
 TEST(Voxelise, ParticleOutsideAPeriodicBoxIsWrappedIn)
 {
-    const UniformGrid grid = window();
+    const CartesianGrid grid = window();
     const MetalFraction inside = voxelise({sphere(100, 30, 60, 16)}, grid, std::nullopt);
     const MetalFraction outside = voxelise({sphere(100, 230, 60, 16)}, grid, std::nullopt);
     for (std::size_t n = 0; n < inside.alpha.size(); ++n)
@@ -105,7 +109,7 @@ TEST(Voxelise, ParticleOutsideAPeriodicBoxIsWrappedIn)
 
 TEST(Voxelise, WindowClipsAndReportsWhatItLeavesOut)
 {
-    const UniformGrid grid = window({false, false, false});
+    const CartesianGrid grid = window({false, false, false});
     // Centred on x = 0: half outside. Wholly outside in x. Across y = 0 without periodicity.
     const std::vector<Particle> particles{sphere(0, 100, 60, 16), sphere(400, 100, 60, 16),
                                           sphere(150, 0, 60, 16)};
@@ -119,7 +123,7 @@ TEST(Voxelise, WindowClipsAndReportsWhatItLeavesOut)
 
 TEST(Voxelise, OverlappingSpheresNeverExceedOne)
 {
-    const UniformGrid grid = window();
+    const CartesianGrid grid = window();
     const std::vector<Particle> particles{sphere(100, 100, 60, 20), sphere(105, 100, 60, 20)};
     const MetalFraction metal = voxelise(particles, grid, std::nullopt);
     EXPECT_LE(*std::max_element(metal.alpha.begin(), metal.alpha.end()), 1.0);
@@ -130,7 +134,8 @@ TEST(Voxelise, OverlappingSpheresNeverExceedOne)
 
 TEST(Voxelise, SolidBelowAddsCellForCellAndCapsAtOne)
 {
-    const UniformGrid grid = window();
+    const CartesianGrid grid = window();
+    const CartesianGrid below({0, 0, -50 * um}, {300 * um, 200 * um, -30 * um}, 10 * um, {false, true, false});
     const std::int64_t layer = grid.cells(0) * grid.cells(1);
     // Two layers of cells: the lower full, the upper half full; VoF noise
     // outside [0, 1] is clamped.
@@ -142,8 +147,8 @@ TEST(Voxelise, SolidBelowAddsCellForCellAndCapsAtOne)
     const Particle p = sphere(25, 25, -35, 4);
     MetalFraction metal = voxelise({p}, grid, std::nullopt);
     const double before = metal.report.metalVolume;
-    addSolidBelow(metal, grid, solid);
-    const double cell = grid.cellVolume();
+    addSolidBelow(metal, grid, below, solid);
+    const double cell = grid.cellVolume(0);
     const double solidVolume = (layer + 0.5 * (layer - 1)) * cell;
     EXPECT_NEAR(metal.report.solidBelowVolume / solidVolume, 1.0, 1e-12);
     // The sphere (268 um^3) fits in the half-empty cell (500 um^3): no excess.
@@ -151,11 +156,116 @@ TEST(Voxelise, SolidBelowAddsCellForCellAndCapsAtOne)
     EXPECT_NEAR(metal.report.metalVolume / (before + solidVolume), 1.0, 1e-12);
     EXPECT_NEAR(fractionSum(metal, grid) / metal.report.metalVolume, 1.0, 1e-12);
     EXPECT_DOUBLE_EQ(metal.alpha[0], 1.0);
+    EXPECT_DOUBLE_EQ(metal.alpha[layer + 1], 0.5);
 
     // Under a full layer the same sphere is all excess.
     MetalFraction buried = voxelise({p}, grid, std::nullopt);
-    addSolidBelow(buried, grid, std::vector<double>(2 * layer, 1.0));
+    addSolidBelow(buried, grid, below, std::vector<double>(2 * layer, 1.0));
     EXPECT_NEAR(buried.report.overlapExcessVolume / sphereVolume(p.radius), 1.0, 1e-12);
 
-    EXPECT_THROW(addSolidBelow(metal, grid, std::vector<double>(layer + 1, 0.0)), InputError);
+    EXPECT_THROW(addSolidBelow(metal, grid, below, std::vector<double>(layer + 1, 0.0)), InputError);
+    const CartesianGrid shifted({0, 0, -40 * um}, {300 * um, 200 * um, -20 * um}, 10 * um, {false, true, false});
+    EXPECT_THROW(addSolidBelow(metal, grid, shifted, solid), InputError);
+}
+
+namespace {
+
+// The default study's layer 1 along z: a 0.3 mm plate below the floor at 0,
+// the blade 60 um above it and 100 um of gas over the blade; uniform 10 um
+// cells from 0.2 mm below the floor to 40 um above the blade.
+const ZGrading layerOneGrading{-200 * um, 100 * um, 1.5, 50 * um};
+
+std::vector<double> layerOneZNodes()
+{
+    return gradedZNodes(-300 * um, 160 * um, 10 * um, layerOneGrading);
+}
+
+} // namespace
+
+TEST(GradedZNodes, UniformBandIsTheUniformMeshsNodesAndTheZonesGrowWithinTheBounds)
+{
+    const std::vector<double> nodes = layerOneZNodes();
+    const CartesianGrid uniform({0, 0, -300 * um}, {100 * um, 100 * um, 160 * um}, 10 * um, {});
+    ASSERT_EQ(nodes.front(), -300 * um);
+    ASSERT_EQ(nodes.back(), 160 * um);
+    // The band's nodes are the uniform mesh's to the bit.
+    const auto bandStart = std::find(nodes.begin(), nodes.end(), uniform.node(2, 10));
+    ASSERT_NE(bandStart, nodes.end());
+    for (std::int64_t k = 10; k <= 40; ++k)
+        EXPECT_EQ(bandStart[k - 10], uniform.node(2, k)) << "band node " << k;
+    std::vector<double> widths;
+    for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
+        widths.push_back(nodes[k + 1] - nodes[k]);
+    for (std::size_t k = 0; k < widths.size(); ++k)
+    {
+        EXPECT_GE(widths[k], 10 * um * (1 - 1e-9)) << "cell " << k;
+        EXPECT_LE(widths[k], 50 * um * (1 + 1e-9)) << "cell " << k;
+        if (k > 0)
+        {
+            const double ratio = std::max(widths[k] / widths[k - 1], widths[k - 1] / widths[k]);
+            EXPECT_LE(ratio, 1.5 * (1 + 1e-9)) << "cells " << k - 1 << " and " << k;
+        }
+    }
+    // 100 um below: 4 cells (15 + 22.5 + 33.75 + 50.6 um scaled by 0.82);
+    // 60 um above: 3 (15 + 22.5 + 33.75 scaled by 0.84); 30 in the band.
+    EXPECT_EQ(widths.size(), 4u + 30u + 3u);
+}
+
+TEST(GradedZNodes, BadBandsAndRatiosAreErrors)
+{
+    const double h = 10 * um;
+    // Not a whole number of cells, or not on the uniform lattice from the bottom.
+    EXPECT_THROW(gradedZNodes(-300 * um, 160 * um, h, {-200 * um, 95 * um, 1.5, 50 * um}), InputError);
+    EXPECT_THROW(gradedZNodes(-300 * um, 160 * um, h, {-205 * um, 95 * um, 1.5, 50 * um}), InputError);
+    // A zone of less than a cell above the band.
+    EXPECT_THROW(gradedZNodes(-300 * um, 160 * um, h, {-200 * um, 155 * um, 1.5, 50 * um}), InputError);
+    EXPECT_THROW(gradedZNodes(-300 * um, 160 * um, h, {-200 * um, 100 * um, 1.0, 50 * um}), InputError);
+    EXPECT_THROW(gradedZNodes(-300 * um, 160 * um, h, {-200 * um, 100 * um, 1.5, 5 * um}), InputError);
+    EXPECT_THROW(gradedZNodes(-300 * um, 160 * um, h, {200 * um, 300 * um, 1.5, 50 * um}), InputError);
+    // A band reaching past the domain is clipped to it: uniform throughout.
+    EXPECT_EQ(gradedZNodes(-300 * um, 160 * um, h, {-400 * um, 200 * um, 1.5, 50 * um}).size(), 47u);
+}
+
+TEST(Voxelise, GradedGridHoldsTheUniformGridsMetalAndItsBandCellsExactly)
+{
+    const std::array<bool, 3> periodic{false, true, false};
+    const CartesianGrid uniform({0, 0, -300 * um}, {300 * um, 200 * um, 160 * um}, 10 * um, periodic);
+    const CartesianGrid graded({0, 0, -300 * um}, {300 * um, 200 * um, 160 * um}, 10 * um, periodic,
+                               layerOneZNodes());
+    ASSERT_TRUE(graded.graded());
+    // Powder on the floor at 0 below the blade (60 um), one across y's period.
+    const std::vector<Particle> particles{sphere(100, 100, 16, 16), sphere(153, 101, 25, 22.5),
+                                          sphere(200, 195, 12, 12), sphere(60, 40, 40, 15)};
+    const MetalFraction u = voxelise(particles, uniform, 0.0);
+    const MetalFraction g = voxelise(particles, graded, 0.0);
+    EXPECT_NEAR(g.report.metalVolume / u.report.metalVolume, 1.0, 1e-12);
+    EXPECT_NEAR(fractionSum(g, graded) / g.report.metalVolume, 1.0, 1e-12);
+    EXPECT_NEAR(g.report.floorVolume / u.report.floorVolume, 1.0, 1e-12);
+    const std::int64_t layer = uniform.cells(0) * uniform.cells(1);
+    for (std::int64_t k = 0; k < graded.cells(2); ++k)
+    {
+        const std::int64_t kUniform = uniform.cellAt(2, graded.node(2, k) + 1e-3 * um);
+        const bool inBand = graded.width(2, k) == uniform.width(2, kUniform)
+                         && graded.node(2, k) == uniform.node(2, kUniform);
+        for (std::int64_t cell = 0; cell < layer; ++cell)
+        {
+            const double a = g.alpha[k * layer + cell];
+            if (inBand)
+                ASSERT_NEAR(a, u.alpha[kUniform * layer + cell], 1e-12) << "band layer " << k;
+            else
+                ASSERT_EQ(a, graded.node(2, k) < 0.0 ? 1.0 : 0.0) << "graded layer " << k;
+        }
+    }
+
+    // Layer 2's grid (the band 60 um higher) takes layer 1's metal, graded
+    // or uniform, with its volume.
+    const CartesianGrid layerTwo({0, 0, -300 * um}, {300 * um, 200 * um, 220 * um}, 10 * um, periodic,
+                                 gradedZNodes(-300 * um, 220 * um, 10 * um, {-140 * um, 160 * um, 1.5, 50 * um}));
+    for (const auto& [grid, metal] : {std::make_pair(&uniform, &u), std::make_pair(&graded, &g)})
+    {
+        MetalFraction next = voxelise({}, layerTwo, std::nullopt);
+        addSolidBelow(next, layerTwo, *grid, metal->alpha);
+        EXPECT_NEAR(next.report.metalVolume / metal->report.metalVolume, 1.0, 1e-12);
+        EXPECT_NEAR(fractionSum(next, layerTwo) / next.report.metalVolume, 1.0, 1e-12);
+    }
 }

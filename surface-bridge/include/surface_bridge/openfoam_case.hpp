@@ -1,5 +1,6 @@
-// Writes an OpenFOAM case for a UniformGrid: the blockMeshDict of the single
-// uniform block, the minimal system files that blockMesh, checkMesh and
+// Writes an OpenFOAM case for a CartesianGrid: the blockMeshDict of its
+// blocks (one per run of equal cell heights along z, one block for a uniform
+// grid), the minimal system files that blockMesh, checkMesh and
 // postProcess need, fields in the 0 directory, and the empty <case>.foam file
 // that ParaView's built-in OpenFOAM reader opens.
 //
@@ -7,7 +8,7 @@
 // pair of cyclic patches; zMin (the build plate side) is a wall.
 #pragma once
 
-#include "surface_bridge/uniform_grid.hpp"
+#include "surface_bridge/cartesian_grid.hpp"
 
 #include <filesystem>
 #include <string>
@@ -20,7 +21,7 @@ class OpenFoamCaseWriter
 {
 public:
     // caseName names the .foam file (the directory may still be a staging one).
-    OpenFoamCaseWriter(std::filesystem::path caseDir, std::string caseName, UniformGrid grid);
+    OpenFoamCaseWriter(std::filesystem::path caseDir, std::string caseName, CartesianGrid grid);
 
     void writeMeshAndSystem() const;
     void writeField(const std::string& name, const std::string& dimensions,
@@ -37,7 +38,7 @@ private:
 
     std::filesystem::path caseDir_;
     std::string caseName_;
-    UniformGrid grid_;
+    CartesianGrid grid_;
 };
 
 // Shortest text that reads back as the same double.

@@ -5,6 +5,9 @@
 // (foam_dictionary.hpp); every error names the file and line.
 #pragma once
 
+#include "surface_bridge/cartesian_grid.hpp"
+
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,6 +25,9 @@ struct VoxelisedGrid
 {
     std::vector<double> bounds;     // xMin xMax yMin yMax zMin zMax [m]
     double cellSize;                // [m]
+    std::vector<double> zNodes;     // of a graded grid (entry zNodes), else empty
+
+    CartesianGrid grid(const std::array<bool, 3>& periodic) const;
 };
 VoxelisedGrid readVoxelisedGrid(const std::filesystem::path& caseDir);
 

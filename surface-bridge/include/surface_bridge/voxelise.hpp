@@ -10,9 +10,10 @@
 #pragma once
 
 #include "surface_bridge/particle.hpp"
-#include "surface_bridge/uniform_grid.hpp"
+#include "surface_bridge/cartesian_grid.hpp"
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace surface_bridge {
@@ -37,16 +38,25 @@ struct MetalFraction
     VoxeliseReport report;
 };
 
-MetalFraction voxelise(const std::vector<Particle>& particles, const UniformGrid& grid,
+MetalFraction voxelise(const std::vector<Particle>& particles, const CartesianGrid& grid,
                        std::optional<double> floorHeight);
 
-// Adds the solid a new layer lies on, cell for cell: solidFraction is the
-// metal fraction of the lowest cells of the grid in its cell order, as the
-// final field of the previous layer's case (same columns, fewer or as many
-// cells up) holds it. Values are clamped to [0, 1] (VoF leaves ~1e-8 outside);
+// Adds the solid a new layer lies on: solidFraction is the metal fraction of
+// the cells of `below` (the grid of the previous layer's case, same x, y
+// cells and bottom, its top at most the new one's), as the final field of
+// that case holds it. Each cell of the grid takes the solid of the cells of
+// its column that it overlaps along z, by the share of its height they
+// overlap, so the metal volume is kept to round-off on uniform and graded
+// grids alike. Values are clamped to [0, 1] (VoF leaves ~1e-8 outside);
 // metal summed above 1 is removed and reported like particle overlaps.
-// Throws InputError unless solidFraction is whole horizontal layers of the grid.
-void addSolidBelow(MetalFraction& metal, const UniformGrid& grid,
+// Throws InputError unless the grids share their columns and bottom.
+void addSolidBelow(MetalFraction& metal, const CartesianGrid& grid, const CartesianGrid& below,
                    const std::vector<double>& solidFraction);
+
+// The z range (bottom of the lowest, top of the highest horizontal layer of
+// the grid) of the cells whose alpha lies strictly between pureTolerance and
+// 1 - pureTolerance; none if every cell is pure.
+std::optional<std::pair<double, double>> mixedExtent(const CartesianGrid& grid, const std::vector<double>& alpha,
+                                                     double pureTolerance);
 
 } // namespace surface_bridge
