@@ -24,6 +24,8 @@ gtest_discover_tests(surface_bridge_unit_tests TEST_PREFIX "bridge." PROPERTIES 
 # Tests that run the bridge and real OpenFOAM utilities on what it writes.
 add_test(NAME bridge.voxelise_volume_integral
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/voxelise_volume_integral.sh $<TARGET_FILE:surface-bridge>)
+add_test(NAME bridge.voxelise_graded_lattice
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/voxelise_graded_lattice.sh $<TARGET_FILE:surface-bridge>)
 add_test(NAME bridge.voxelise_bad_input
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/voxelise_bad_input.sh $<TARGET_FILE:surface-bridge>)
 add_test(NAME bridge.sample_known_surface
@@ -39,7 +41,7 @@ add_test(NAME bridge.reader_agrees_with_openfoam
 # sample on a real melt: meltPoolFoam melts one track over voxelised particles (~40 s).
 add_test(NAME bridge.sample_after_melt
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/sample_after_melt.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:surface-bridge>)
-set_tests_properties(bridge.voxelise_volume_integral bridge.sample_known_surface bridge.sample_bad_input
+set_tests_properties(bridge.voxelise_volume_integral bridge.voxelise_graded_lattice bridge.sample_known_surface bridge.sample_bad_input
     bridge.sample_after_melt bridge.read_fields_openfoam_wrote bridge.reader_agrees_with_openfoam PROPERTIES LABELS openfoam TIMEOUT 300)
 set_tests_properties(bridge.voxelise_bad_input PROPERTIES LABELS bridge TIMEOUT 120)
 # All the surface physics on one rank and decomposed on two: same melt pools.

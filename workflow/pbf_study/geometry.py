@@ -34,6 +34,7 @@ class Geometry:
         self.gap = study["raking"]["gap"]
         # Cells from the nominal layer top to the window top, rounded up.
         self.above_cells = int(math.ceil((self.gap + domain["gasAbove"]) / h - 1e-9))
+        self.grading = study["mesh"]["grading"]
 
     def z(self, cells):
         return cells * self.cell_size
@@ -60,6 +61,19 @@ class Geometry:
     def cfd_bounds(self, layer):
         top = self.z((layer - 1) * self.layer_cells + self.above_cells)
         return (0.0, self.length, 0.0, self.width, self.bottom, top)
+
+
+    def uniform_band(self, layer):
+        """The z range of uniform cells of layer `layer`'s window, or None if
+        it is uniform throughout: from grading/belowFloor under its floor to
+        grading/aboveBlade over its blade, each rounded out to whole cells
+        (the bridge clips it to the window)."""
+        if self.grading is None:
+            return None
+        below = int(math.ceil(self.grading["belowFloor"] / self.cell_size - 1e-9))
+        above = int(math.ceil((self.gap + self.grading["aboveBlade"]) / self.cell_size - 1e-9))
+        floor = (layer - 1) * self.layer_cells
+        return (self.z(floor - below), self.z(floor + above))
 
 
 def number(value):

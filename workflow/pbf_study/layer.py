@@ -166,10 +166,14 @@ class Layer:
         g, melt = self.geometry, self.study["melt"]
         below = (["--floor-height", number(g.platform(1))] if self.previous is None
                  else ["--solid-below", self.previous.path("cfd")])
+        band = g.uniform_band(self.number)
+        grading = [] if band is None else [
+            "--uniform-band", number(band[0]), number(band[1]),
+            "--expansion-ratio", str(g.grading["expansionRatio"]), "--max-cell-size", number(g.grading["maxCellSize"])]
         run([bridge(), "voxelise", "--dump", self.path("dem", "particles.dump"), "--out", tmp,
              "--bounds"] + [number(b) for b in g.cfd_bounds(self.number)]
             + ["--cell-size", number(g.cell_size), "--periodic", "y",
-               "--temperature", str(melt["initialTemperature"])] + below,
+               "--temperature", str(melt["initialTemperature"])] + below + grading,
             self.path("log.voxelise"))
         shutil.move(self.path("log.voxelise"), os.path.join(tmp, "log.voxelise"))
         os.rename(os.path.join(tmp, os.path.basename(tmp) + ".foam"), os.path.join(tmp, "cfd.foam"))

@@ -90,6 +90,14 @@ def one_of(*words):
     return convert
 
 
+class WordOrDictionary:
+    """An entry that is either the one word `word` (read as None) or a
+    sub-dictionary of `schema`."""
+
+    def __init__(self, word, schema, meaning):
+        self.word, self.schema, self.meaning = word, schema, meaning
+
+
 # entry: (conversion, meaning); sub-dictionaries nest.
 SCHEMA = {
     "material": (path, "material file of the metal (openfoam-solver/materials)"),
@@ -112,7 +120,15 @@ SCHEMA = {
         "gasAbove": (length, "gas above the blade height in the CFD window [m]"),
     },
     "mesh": {
-        "cellSize": (length, "uniform CFD cell size [m]"),
+        "cellSize": (length, "CFD cell size [m]: of every cell, or of the uniform band if graded"),
+        "grading": WordOrDictionary("none", {
+            "belowFloor": (non_negative, "depth of uniform cells below each layer's floor (the platform) [m]"),
+            "aboveBlade": (non_negative, "height of uniform cells above each layer's blade [m]"),
+            "expansionRatio": (_number(float, lambda v: v > 1, "a number above 1"),
+                               "largest height ratio of neighbouring graded cells"),
+            "maxCellSize": (length, "largest graded cell height [m]"),
+        }, "z grading of the CFD mesh beyond the band where metal can melt, move or land: none (uniform "
+           "cells throughout) or { belowFloor aboveBlade expansionRatio maxCellSize }"),
     },
     "powder": {
         "d50": (length, "median particle diameter [m]"),
@@ -169,8 +185,19 @@ def _check(entries, schema, file, scope=""):
     for key, rule in schema.items():
         name = scope + key
         if key not in entries:
-            meaning = "a sub-dictionary" if isinstance(rule, dict) else rule[1]
+            meaning = ("a sub-dictionary" if isinstance(rule, dict)
+                       else rule.meaning if isinstance(rule, WordOrDictionary) else rule[1])
             raise StudyDictError("%s: missing entry %s (%s): add it" % (file, name, meaning))
+        if isinstance(rule, WordOrDictionary):
+            if isinstance(entries[key], dict):
+                values[key] = _check(entries[key], rule.schema, file, name + "/")
+            elif entries[key] == rule.word:
+                values[key] = None
+            else:
+                raise StudyDictError("%s: entry %s = '%s' (%s) must be %s or a sub-dictionary { %s }"
+                                     % (file, name, entries[key], rule.meaning, rule.word,
+                                        "; ".join(k + " ..." for k in rule.schema) + ";"))
+            continue
         if isinstance(rule, dict):
             if not isinstance(entries[key], dict):
                 raise StudyDictError("%s: %s must be a sub-dictionary { ... }" % (file, name))
@@ -200,4 +227,9 @@ def read_study_dict(file):
         raise StudyDictError("%s: decomposition/split (%d %d %d) makes %d subdomains, but ranks is %d: make "
                              "their product equal to ranks"
                              % (file, *subdomains, subdomains[0] * subdomains[1] * subdomains[2], study["ranks"]))
+    grading = study["mesh"]["grading"]
+    if grading is not None and grading["maxCellSize"] < study["mesh"]["cellSize"]:
+        raise StudyDictError("%s: mesh/grading/maxCellSize = %g m is below mesh/cellSize = %g m: the graded cells "
+                             "must be at least as large as the uniform ones" % (file, grading["maxCellSize"],
+                                                                               study["mesh"]["cellSize"]))
     return study

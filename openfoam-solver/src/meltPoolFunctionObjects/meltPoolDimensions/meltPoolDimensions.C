@@ -1,4 +1,5 @@
 #include "meltPoolDimensions.H"
+#include "boundBox.H"
 #include "addToRunTimeSelectionTable.H"
 #include "cyclicPolyPatch.H"
 
@@ -111,12 +112,15 @@ bool Foam::functionObjects::meltPoolDimensions::execute()
     {
         if (alpha[celli] > 0.5 && f[celli] > 0.5 && (C[celli] & along) < frontLimit)
         {
-            const scalar h = Foam::cbrt(V[celli]);
-            minAlong = min(minAlong, (C[celli] & along) - 0.5*h);
-            maxAlong = max(maxAlong, (C[celli] & along) + 0.5*h);
-            minAcross = min(minAcross, acrossOffset(C[celli]) - 0.5*h);
-            maxAcross = max(maxAcross, acrossOffset(C[celli]) + 0.5*h);
-            lowest = min(lowest, C[celli].z() - 0.5*h);
+            // The cell's own extent (graded cells are not cubes).
+            const vector span(boundBox(mesh_.points(), mesh_.cellPoints()[celli], false).span());
+            const scalar halfAlong = 0.5*(cmptMag(along) & span);
+            const scalar halfAcross = 0.5*(cmptMag(across) & span);
+            minAlong = min(minAlong, (C[celli] & along) - halfAlong);
+            maxAlong = max(maxAlong, (C[celli] & along) + halfAlong);
+            minAcross = min(minAcross, acrossOffset(C[celli]) - halfAcross);
+            maxAcross = max(maxAcross, acrossOffset(C[celli]) + halfAcross);
+            lowest = min(lowest, C[celli].z() - 0.5*span.z());
             volume += V[celli];
         }
     }

@@ -43,6 +43,15 @@ Foam::heatSourceModels::firstHitGaussian::surfaceShare
             shadow_.reach()
         )
     );
-    const scalarField share(shadow_.reaching(W)*W/grid_.h(shadow_.axis()));
-    return tmp<scalarField>::New(UIndirectList<scalar>(share, grid_.gridIndex())());
+    const scalarField taken(shadow_.reaching(W)*W);
+    const direction axis = shadow_.axis();
+    const labelList& gridIndex = grid_.gridIndex();
+    tmp<scalarField> tshare(new scalarField(gridIndex.size()));
+    scalarField& share = tshare.ref();
+    forAll(gridIndex, celli)
+    {
+        const label g = gridIndex[celli];
+        share[celli] = taken[g]/grid_.width(axis, grid_.ijk(g)[axis]);
+    }
+    return tshare;
 }

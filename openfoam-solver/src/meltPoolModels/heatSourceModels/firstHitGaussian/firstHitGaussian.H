@@ -33,8 +33,9 @@ Description
     Rays are not reflected: the absorptivity must stand for all the light
     that the bed keeps (see the study template's heatSourceProperties).
 
-    The columns are grid lines: the mesh must be uniform Cartesian
-    (uniformGrid: a FatalError naming this entry otherwise) and the beam
+    The columns are grid lines: the mesh must be a Cartesian lattice,
+    uniform or graded (cartesianGrid: a FatalError naming this entry
+    otherwise; h is each cell's own length along the beam) and the beam
     direction along one of its axes (a FatalIOError naming `direction`
     otherwise). Decomposed, each rank marches the whole columns through
     its cells, their metal fraction gathered from the ranks that hold
@@ -61,7 +62,7 @@ class firstHitGaussian
 :
     public gaussianBeam
 {
-    const uniformGrid grid_;
+    const cartesianGrid grid_;
     const columnShadow shadow_;
 
 protected:

@@ -22,7 +22,8 @@ Foam::interfaceCurvatures::heightFunction::heightFunction(const dictionary& dict
         dict.lookupOrDefault<label>("alphaSmoothingPasses", 24),
         dict.lookupOrDefault<label>("curvatureSmoothingPasses", 8)
     ),
-    grid_()
+    grid_(),
+    reportedOffBand_(false)
 {
     if (pureTolerance_ <= 0 || pureTolerance_ >= 0.5 || maxColumnCells_ < 1)
     {
@@ -72,7 +73,7 @@ bool Foam::interfaceCurvatures::heightFunction::columnHeight
     }
     // Distance of the interface from the low face of cell lo, in cells.
     const scalar fromLow = s > 0 ? (hi - lo + 1) - metal : metal;
-    H = (lo - 0.5 + fromLow)*grid_->h(d);
+    H = (lo - 0.5 + fromLow)*grid_->width(d, ijk[d]);
     return true;
 }
 
@@ -108,7 +109,7 @@ bool Foam::interfaceCurvatures::heightFunction::cellCurvature
                 }
                 p[d] += 1;
                 m[d] -= 1;
-                g[d] += w*(a[grid_->index(p[0], p[1], p[2])] - a[grid_->index(m[0], m[1], m[2])])/grid_->h(d);
+                g[d] += w*(a[grid_->index(p[0], p[1], p[2])] - a[grid_->index(m[0], m[1], m[2])])/grid_->width(d, ijk[d]);
             }
         }
     }
@@ -159,12 +160,12 @@ bool Foam::interfaceCurvatures::heightFunction::cellCurvature
         {
             for (label o2 = 1 - m2; o2 <= 1 + m2; ++o2)
             {
-                if (mag(H[o1][o2] - H[1][1]) > 2*grid_->h(d)) complete = false;
+                if (mag(H[o1][o2] - H[1][1]) > 2*grid_->width(d, ijk[d])) complete = false;
             }
         }
         if (!complete) continue;
 
-        const scalar hx = grid_->h(across[0]);
+        const scalar hx = grid_->width(across[0], ijk[across[0]]);
         const scalar Hx = (H[2][1] - H[0][1])/(2*hx);
         const scalar Hxx = (H[2][1] - 2*H[1][1] + H[0][1])/sqr(hx);
         if (!m2)
@@ -173,7 +174,7 @@ bool Foam::interfaceCurvatures::heightFunction::cellCurvature
         }
         else
         {
-            const scalar hy = grid_->h(across[1]);
+            const scalar hy = grid_->width(across[1], ijk[across[1]]);
             const scalar Hy = (H[1][2] - H[1][0])/(2*hy);
             const scalar Hyy = (H[1][2] - 2*H[1][1] + H[1][0])/sqr(hy);
             const scalar Hxy = (H[2][2] - H[2][0] - H[0][2] + H[0][0])/(4*hx*hy);
@@ -199,7 +200,7 @@ Foam::interfaceCurvatures::heightFunction::curvature
     {
         grid_.reset
         (
-            new uniformGrid
+            new cartesianGrid
             (
                 mesh,
                 "'curvature heightFunction' in " + dictName_,
@@ -207,7 +208,7 @@ Foam::interfaceCurvatures::heightFunction::curvature
             )
         );
     }
-    const uniformGrid& grid = grid_();
+    const cartesianGrid& grid = grid_();
     const label N = grid.size();
     // The cells of the 3x3(x3) block around g (active directions only).
     FixedList<label, 26> nbs;
@@ -227,21 +228,32 @@ Foam::interfaceCurvatures::heightFunction::curvature
     // of a failed cell from its block, then two sweeps into pure cells),
     // and those cells' heights on the columns of maxColumnCells beyond.
     const label fillReach = 3;
-    const labelList region(grid.cellsAround(uniformGrid::reach(fillReach)));
+    const labelList region(grid.cellsAround(cartesianGrid::reach(fillReach)));
     const scalarField a
     (
-        grid.gather(alpha.primitiveField(), uniformGrid::reach(fillReach + maxColumnCells_))
+        grid.gather(alpha.primitiveField(), cartesianGrid::reach(fillReach + maxColumnCells_))
     );
 
-    // 0: none yet, 1: from its own heights, 2: an interface cell without.
+    // 0: none yet, 1: from its own heights, 2: an interface cell without
+    // (its columns failed, or its stencil reaches cells of another size
+    // than its own: graded cells, where heights of uniform spacing would
+    // be wrong).
     List<char> state(N, char(0));
     scalarField k(N, Zero);
     DynamicList<label> failed;
+    label offBand = 0;
     for (const label g : region)
     {
         if (a[g] > pureTolerance_ && a[g] < 1 - pureTolerance_)
         {
-            if (cellCurvature(a, grid.ijk(g), k[g]))
+            const FixedList<label, 3> c(grid.ijk(g));
+            if (!grid.uniformAround(c, maxColumnCells_ + 1))
+            {
+                state[g] = 2;
+                failed.append(g);
+                ++offBand;
+            }
+            else if (cellCurvature(a, c, k[g]))
             {
                 state[g] = 1;
             }
@@ -291,12 +303,22 @@ Foam::interfaceCurvatures::heightFunction::curvature
     {
         const scalarField smooth
         (
-            grid.gather(fallback_.curvature(alpha, deltaN)().primitiveField(), uniformGrid::reach(fillReach))
+            grid.gather(fallback_.curvature(alpha, deltaN)().primitiveField(), cartesianGrid::reach(fillReach))
         );
         for (const label g : unresolved)
         {
             k[g] = smooth[g];
         }
+    }
+    if (!reportedOffBand_ && returnReduce(offBand, sumOp<label>()) > 0)
+    {
+        reportedOffBand_ = true;
+        Info<< "heightFunction: at t = " << mesh.time().timeName() << " "
+            << returnReduce(offBand, sumOp<label>()) << " interface cells lie within "
+            << maxColumnCells_ + 1 << " cells of cells of another size (graded"
+            << " cells, outside the mesh's uniform band): they take their"
+            << " neighbours' height-function curvature, else the smoothedAlpha"
+            << " one (reported once; with debug every step)" << endl;
     }
     if (debug)
     {
@@ -307,7 +329,7 @@ Foam::interfaceCurvatures::heightFunction::curvature
             if (state[g] == 2 && a[g] > 0.01 && a[g] < 0.99) ++sharpFailed;
         }
         Info<< "heightFunction: " << interface << " interface cells, "
-            << failed.size() << " without heights (" << sharpFailed
+            << failed.size() << " without heights (" << offBand << " near graded cells, " << sharpFailed
             << " of them with 0.01 < alpha < 0.99), " << unresolved.size()
             << " from smoothedAlpha" << endl;
     }

@@ -39,15 +39,21 @@ Description
     the neighbours that have one), so that every face where the balanced
     face force is non-zero sees the interface's curvature.
 
-    The mesh must be one uniform Cartesian block of cells (any number of
-    blockMesh blocks, the same spacing per direction everywhere): checked
-    on first use (uniformGrid), a FatalError naming this entry otherwise.
+    The mesh must be a Cartesian lattice (blockMesh hex blocks of
+    axis-aligned cells in rows): checked on first use (cartesianGrid), a
+    FatalError naming this entry otherwise. The heights assume uniform
+    spacing: an interface cell whose stencil (maxColumnCells + 1 cells
+    each way) reaches cells of another size than its own (a graded mesh's
+    coarse cells; the bridge keeps uniform cells where metal can melt,
+    move or land) is a cell without heights, whose curvature is its
+    neighbours' or the smoothedAlpha one (which holds on any mesh); the
+    log says so the first time it happens, and with debug every step.
     Its sides may be symmetry planes (mirrored), cyclic (wrapped) or
     anything else (values of the boundary cell held). Decomposed, each
     rank evaluates the interface cells within three cells of its own (the
     reach of the neighbour fill and its two sweeps) from the metal
     fraction within maxColumnCells more (the columns), gathered from the
-    ranks that hold them (uniformGrid::gather), so its own cells get the
+    ranks that hold them (cartesianGrid::gather), so its own cells get the
     curvature they get in serial, whatever the decomposition.
 
         curvature           heightFunction;
@@ -75,7 +81,7 @@ Description
 
 #include "interfaceCurvature.H"
 #include "smoothedAlphaCurvature.H"
-#include "uniformGrid.H"
+#include "cartesianGrid.H"
 #include "autoPtr.H"
 
 namespace Foam
@@ -94,7 +100,11 @@ class heightFunction
 
     // The grid, found on first use (the model is built before the mesh is
     // at hand).
-    mutable autoPtr<uniformGrid> grid_;
+    mutable autoPtr<cartesianGrid> grid_;
+
+    // Whether the log has said that interface cells near graded cells
+    // took the fallback curvature.
+    mutable bool reportedOffBand_;
 
     // The interface position along d in the column through cell ijk,
     // relative to row r0's cell centre [m]; false if it is incomplete.

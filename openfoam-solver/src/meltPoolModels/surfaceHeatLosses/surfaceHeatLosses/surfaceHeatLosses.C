@@ -48,7 +48,7 @@ Foam::surfaceHeatLosses::surfaceHeatLosses
         const vector towardsSurroundings(normalised(losses.get<vector>("visibleFrom")));
         grid_.reset
         (
-            new uniformGrid
+            new cartesianGrid
             (
                 weight_.alpha().mesh(),
                 "'visibleFrom' of heatLosses in " + surfaceProperties.name(),

@@ -28,7 +28,7 @@ Description
     own interface layer. The top surface of a bed loses heat; the pores
     under particles, the substrate under them and the lower sides of
     particles do not, as they see only other metal. Needs a uniform
-    Cartesian mesh (uniformGrid); without the entry every surface loses heat.
+    Cartesian mesh (cartesianGrid); without the entry every surface loses heat.
 
     The power of each loss in the solved step is published as a
     uniformDimensionedScalarField "surfaceHeatLoss:<name>" [W] for the
@@ -55,7 +55,7 @@ class surfaceHeatLosses
     const interfaceWeight& weight_;
     // With `visibleFrom`: the losses only where the surface sees the
     // surroundings along it.
-    autoPtr<uniformGrid> grid_;
+    autoPtr<cartesianGrid> grid_;
     autoPtr<columnShadow> view_;
     PtrList<surfaceHeatLossModel> models_;
     PtrList<uniformDimensionedScalarField> powers_;

@@ -2,7 +2,7 @@
 
 Foam::columnShadow::columnShadow
 (
-    const uniformGrid& grid,
+    const cartesianGrid& grid,
     const vector& direction,
     const dictionary& dict,
     const word& entry

@@ -6,7 +6,7 @@ Class
     Foam::columnShadow
 
 Description
-    How much of a parallel light along one axis of a uniformGrid reaches
+    How much of a parallel light along one axis of a cartesianGrid reaches
     each cell past the metal it meets first: the grid's columns along the
     axis are marched from where the light enters, and each cell passes on
     the fraction 1 - alpha of what reaches it (Beer-Lambert in the metal
@@ -21,14 +21,14 @@ Description
 #ifndef columnShadow_H
 #define columnShadow_H
 
-#include "uniformGrid.H"
+#include "cartesianGrid.H"
 
 namespace Foam
 {
 
 class columnShadow
 {
-    const uniformGrid& grid_;
+    const cartesianGrid& grid_;
     direction axis_;
     bool towardsMin_;
 
@@ -39,7 +39,7 @@ public:
     // `dict`.
     columnShadow
     (
-        const uniformGrid& grid,
+        const cartesianGrid& grid,
         const vector& direction,
         const dictionary& dict,
         const word& entry
@@ -52,7 +52,7 @@ public:
     FixedList<label, 3> reach() const;
 
     // Per cell of the columns through this rank's cells, from the metal
-    // fraction gathered with reach() (uniformGrid::gather): the fraction
+    // fraction gathered with reach() (cartesianGrid::gather): the fraction
     // of the light that reaches the cell past the metal of the cells
     // before it, leaving out the `skip` cells just before it (0: all of
     // them); zero in the other cells of the grid.

@@ -3,19 +3,25 @@
     Licence: GPL-3.0-or-later (see LICENSE at the top of the repository).
 
 Class
-    Foam::uniformGrid
+    Foam::cartesianGrid
 
 Description
-    The cells of a uniform Cartesian mesh as an n0 x n1 x n2 lattice, for
+    The cells of a Cartesian lattice mesh as an n0 x n1 x n2 lattice, for
     the models that work along grid lines (the height-function curvature,
     the laser's beam columns). Such a mesh is what blockMesh and the
-    bridge's voxelise write: one block of cells (any number of blockMesh
-    blocks with the same spacing per direction) filling its bounding box.
+    bridge's voxelise write: blocks of axis-aligned cells filling their
+    bounding box, the cells of a direction in rows on one list of node
+    coordinates (the tensor product of three lists), of one size or graded
+    (the bridge grades z: uniform cells where metal can melt, move or
+    land, coarser ones below and above).
 
     Constructed from a mesh, it checks that the mesh is one (every cell an
-    axis-aligned box of 6 faces and 8 points, one size per direction, all
-    of them filling the bounding box) and stops otherwise with a FatalError
-    that names the entry that needs the grid and what to use instead. It
+    axis-aligned box of 6 faces and 8 points spanning one interval of
+    each direction's nodes, all of them filling the bounding box) and
+    stops otherwise with a FatalError that names the entry that needs the
+    grid and what to use instead. width() gives a cell's size along a
+    direction and uniformAround() whether the cells within a reach of one
+    have its size (a stencil that assumes uniform spacing asks it). It
     also finds what lies beyond each side from the patch types there:
     symmetry planes are mirrored, cyclics wrapped, anything else is held
     (the boundary cell's value). Decomposed, gather() gives each rank the
@@ -30,8 +36,8 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef uniformGrid_H
-#define uniformGrid_H
+#ifndef cartesianGrid_H
+#define cartesianGrid_H
 
 #include "fvMesh.H"
 #include "FixedList.H"
@@ -42,7 +48,7 @@ Description
 namespace Foam
 {
 
-class uniformGrid
+class cartesianGrid
 {
 public:
 
@@ -52,7 +58,11 @@ public:
 private:
 
     FixedList<label, 3> n_;         // cells per direction
-    FixedList<scalar, 3> h_;        // spacing per direction
+    FixedList<scalarList, 3> nodes_;    // n + 1 coordinates per direction
+    // Per direction and cell index: the first and last index of the run
+    // of cells of its width that holds it.
+    FixedList<labelList, 3> runFirst_;
+    FixedList<labelList, 3> runLast_;
     FixedList<bool, 3> active_;     // not empty
     FixedList<side, 6> side_;       // 2 d + 0 at the minimum, + 1 at the maximum
     labelList gridIndex_;           // of every local cell
@@ -78,10 +88,18 @@ public:
 
     // `entry` names the entry that needs the grid, e.g. "'curvature
     // heightFunction' in <file>"; `instead` is what the message suggests.
-    uniformGrid(const fvMesh& mesh, const string& entry, const string& instead);
+    cartesianGrid(const fvMesh& mesh, const string& entry, const string& instead);
 
     label n(const direction d) const { return n_[d]; }
-    scalar h(const direction d) const { return h_[d]; }
+    // The size along d of the cells of index i along d.
+    scalar width(const direction d, const label i) const
+    {
+        return nodes_[d][i + 1] - nodes_[d][i];
+    }
+    // Whether the cells within reach of cell c (in every active direction,
+    // as wrap() brings them into the grid) have c's size along each
+    // direction: where they do, a stencil of uniform spacing holds.
+    bool uniformAround(const FixedList<label, 3>& c, const label reach) const;
     bool active(const direction d) const { return active_[d]; }
     side beyond(const direction d, const bool atMax) const { return side_[2*d + atMax]; }
 

@@ -1,4 +1,5 @@
-#include "uniformGrid.H"
+#include "cartesianGrid.H"
+#include "ListListOps.H"
 #include "boundBox.H"
 #include "emptyPolyPatch.H"
 #include "cyclicPolyPatch.H"
@@ -9,7 +10,25 @@
 #include "symmetryPolyPatch.H"
 
 
-Foam::uniformGrid::uniformGrid
+namespace
+{
+
+// The values of a sorted list, those within tol of the one before dropped.
+Foam::scalarList distinct(Foam::List<Foam::scalar> values, const Foam::scalar tol)
+{
+    Foam::sort(values);
+    Foam::DynamicList<Foam::scalar> kept(values.size());
+    for (const Foam::scalar v : values)
+    {
+        if (kept.empty() || v - kept.last() > tol) kept.append(v);
+    }
+    return Foam::scalarList(std::move(kept));
+}
+
+}
+
+
+Foam::cartesianGrid::cartesianGrid
 (
     const fvMesh& mesh,
     const string& entry,
@@ -17,7 +36,9 @@ Foam::uniformGrid::uniformGrid
 )
 :
     n_(1),
-    h_(1),
+    nodes_(),
+    runFirst_(),
+    runLast_(),
     active_(false),
     side_(side::hold),
     gridIndex_(mesh.nCells()),
@@ -28,8 +49,8 @@ Foam::uniformGrid::uniformGrid
     const labelListList& cellPoints = mesh.cellPoints();
     const cellList& cells = mesh.cells();
 
-    scalarField hMin(3, GREAT);
-    scalarField hMax(3, -GREAT);
+    scalar spanMin = GREAT;
+    List<boundBox> cellBoxes(mesh.nCells());
     label notBox = -1;
     forAll(cells, celli)
     {
@@ -56,51 +77,60 @@ Foam::uniformGrid::uniformGrid
                 }
             }
         }
-        for (direction d = 0; d < 3; ++d)
-        {
-            hMin[d] = min(hMin[d], span[d]);
-            hMax[d] = max(hMax[d], span[d]);
-        }
+        cellBoxes[celli] = cb;
+        spanMin = min(spanMin, cmptMin(span));
     }
     if (returnReduce(notBox >= 0, orOp<bool>()))
     {
         FatalErrorInFunction
-            << "Entry " << entry.c_str() << " needs a uniform Cartesian mesh (blockMesh"
-            << " hex blocks of one cell size), but "
+            << "Entry " << entry.c_str() << " needs a Cartesian lattice mesh (blockMesh"
+            << " hex blocks of axis-aligned cells), but "
             << (notBox >= 0 ? "cell " + Foam::name(notBox) : word("a cell"))
             << " is not an axis-aligned box: use " << instead.c_str()
             << exit(FatalError);
     }
-    Pstream::listCombineGather(hMin, minEqOp<scalar>());
-    Pstream::listCombineScatter(hMin);
-    Pstream::listCombineGather(hMax, maxEqOp<scalar>());
-    Pstream::listCombineScatter(hMax);
+    reduce(spanMin, minOp<scalar>());
+    const scalar tol = 1e-6*spanMin;
 
+    // The nodes of each direction: the distinct faces of the cells, of all ranks.
     const Vector<label> solutionD(mesh.solutionD());
     for (direction d = 0; d < 3; ++d)
     {
-        h_[d] = 0.5*(hMin[d] + hMax[d]);
-        n_[d] = label(std::round(bb.span()[d]/h_[d]));
-        active_[d] = solutionD[d] > 0;
-        if
-        (
-            hMax[d] - hMin[d] > 1e-6*hMax[d]
-         || mag(n_[d]*h_[d] - bb.span()[d]) > 1e-6*h_[d]*n_[d]
-        )
+        List<scalar> faces(2*cellBoxes.size());
+        forAll(cellBoxes, celli)
         {
-            FatalErrorInFunction
-                << "Entry " << entry.c_str() << " needs a uniform Cartesian mesh, but"
-                << " the cells' size in direction " << label(d) << " ranges over "
-                << hMin[d] << " .. " << hMax[d] << " m (mesh " << bb.span()[d]
-                << " m across): use " << instead.c_str() << exit(FatalError);
+            faces[2*celli] = cellBoxes[celli].min()[d];
+            faces[2*celli + 1] = cellBoxes[celli].max()[d];
+        }
+        List<scalarList> all(Pstream::nProcs());
+        all[Pstream::myProcNo()] = distinct(faces, tol);
+        Pstream::gatherList(all);
+        Pstream::scatterList(all);
+        nodes_[d] = distinct(ListListOps::combine<scalarList>(all, accessOp<scalarList>()), tol);
+        n_[d] = nodes_[d].size() - 1;
+        active_[d] = solutionD[d] > 0;
+
+        // The runs of equal widths along d.
+        runFirst_[d].setSize(n_[d]);
+        runLast_[d].setSize(n_[d]);
+        for (label i = 0; i < n_[d]; ++i)
+        {
+            const bool sameAsBefore = i > 0 && mag(width(d, i) - width(d, i - 1)) < tol;
+            runFirst_[d][i] = sameAsBefore ? runFirst_[d][i - 1] : i;
+        }
+        for (label i = n_[d] - 1; i >= 0; --i)
+        {
+            const bool sameAsNext = i + 1 < n_[d] && mag(width(d, i) - width(d, i + 1)) < tol;
+            runLast_[d][i] = sameAsNext ? runLast_[d][i + 1] : i;
         }
     }
     if (returnReduce(mesh.nCells(), sumOp<label>()) != size())
     {
         FatalErrorInFunction
-            << "Entry " << entry.c_str() << " needs a uniform Cartesian mesh filling its"
+            << "Entry " << entry.c_str() << " needs a Cartesian lattice mesh filling its"
             << " bounding box (" << n_[0] << " x " << n_[1] << " x " << n_[2]
-            << " cells), but it has " << returnReduce(mesh.nCells(), sumOp<label>())
+            << " cells on its faces' coordinates), but it has "
+            << returnReduce(mesh.nCells(), sumOp<label>())
             << " cells: use " << instead.c_str() << exit(FatalError);
     }
 
@@ -111,17 +141,18 @@ Foam::uniformGrid::uniformGrid
         box[3 + d] = -1;
     }
     label offGrid = -1;
-    forAll(mesh.cellCentres(), celli)
+    forAll(cellBoxes, celli)
     {
-        const point& c = mesh.cellCentres()[celli];
         FixedList<label, 3> ijk;
         for (direction d = 0; d < 3; ++d)
         {
-            const scalar x = (c[d] - bb.min()[d])/h_[d] - 0.5;
-            ijk[d] = label(std::round(x));
-            if (mag(x - ijk[d]) > 1e-3 || ijk[d] < 0 || ijk[d] >= n_[d])
+            const scalarList& x = nodes_[d];
+            const scalar lo = cellBoxes[celli].min()[d], hi = cellBoxes[celli].max()[d];
+            ijk[d] = label(std::lower_bound(x.begin(), x.end(), lo - tol) - x.begin());
+            if (ijk[d] >= n_[d] || mag(x[ijk[d]] - lo) > tol || mag(x[ijk[d] + 1] - hi) > tol)
             {
                 offGrid = celli;
+                ijk[d] = 0;
             }
         }
         gridIndex_[celli] = ijk[0] + n_[0]*(ijk[1] + n_[1]*ijk[2]);
@@ -136,9 +167,9 @@ Foam::uniformGrid::uniformGrid
     if (returnReduce(offGrid >= 0, orOp<bool>()))
     {
         FatalErrorInFunction
-            << "Entry " << entry.c_str() << " needs a uniform Cartesian mesh, but a cell"
-            << " centre is not on the grid of its bounding box: use " << instead.c_str()
-            << exit(FatalError);
+            << "Entry " << entry.c_str() << " needs a Cartesian lattice mesh, but a cell"
+            << " spans more than one interval of its faces' coordinates: use "
+            << instead.c_str() << exit(FatalError);
     }
 
     // What lies beyond each side: the patch types of its faces, counted
@@ -169,8 +200,8 @@ Foam::uniformGrid::uniformGrid
         {
             for (direction d = 0; d < 3; ++d)
             {
-                if (mag(c[d] - bb.min()[d]) < 1e-3*h_[d]) ++(*kind)[2*d];
-                if (mag(c[d] - bb.max()[d]) < 1e-3*h_[d]) ++(*kind)[2*d + 1];
+                if (mag(c[d] - bb.min()[d]) < 1e-3*width(d, 0)) ++(*kind)[2*d];
+                if (mag(c[d] - bb.max()[d]) < 1e-3*width(d, n_[d] - 1)) ++(*kind)[2*d + 1];
             }
         }
     }
@@ -180,9 +211,19 @@ Foam::uniformGrid::uniformGrid
         Pstream::listCombineScatter(*kind);
     }
     const char* const names[] = {"held", "mirrored", "periodic"};
-    Info<< "Uniform grid of " << n_[0] << " x " << n_[1] << " x " << n_[2]
-        << " cells of " << h_[0] << " x " << h_[1] << " x " << h_[2]
-        << " m for entry " << entry.c_str() << "; sides";
+    Info<< "Cartesian grid of " << n_[0] << " x " << n_[1] << " x " << n_[2] << " cells of";
+    for (direction d = 0; d < 3; ++d)
+    {
+        scalar wMin = GREAT, wMax = 0;
+        for (label i = 0; i < n_[d]; ++i)
+        {
+            wMin = min(wMin, width(d, i));
+            wMax = max(wMax, width(d, i));
+        }
+        Info<< (d ? " x " : " ") << wMin;
+        if (wMax - wMin > tol) Info<< ".." << wMax;
+    }
+    Info<< " m for entry " << entry.c_str() << "; sides";
     for (label s = 0; s < 6; ++s)
     {
         side_[s] =
@@ -196,7 +237,29 @@ Foam::uniformGrid::uniformGrid
 }
 
 
-Foam::label Foam::uniformGrid::wrap(const label i, const direction d) const
+bool Foam::cartesianGrid::uniformAround
+(
+    const FixedList<label, 3>& c,
+    const label reach
+) const
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!active_[d]) continue;
+        const label first = runFirst_[d][c[d]], last = runLast_[d][c[d]];
+        if (first == 0 && last == n_[d] - 1) continue;      // the whole line
+        // Beyond a held or mirrored side lie copies of the cells inside;
+        // beyond a periodic one, the other end's cells (not in this run).
+        const label lo = c[d] - reach, hi = c[d] + reach;
+        const bool loInside = side_[2*d] == side::periodic ? lo >= first : max(lo, label(0)) >= first;
+        const bool hiInside = side_[2*d + 1] == side::periodic ? hi <= last : min(hi, n_[d] - 1) <= last;
+        if (!loInside || !hiInside) return false;
+    }
+    return true;
+}
+
+
+Foam::label Foam::cartesianGrid::wrap(const label i, const direction d) const
 {
     const label n = n_[d];
     if (i >= 0 && i < n)
@@ -223,7 +286,7 @@ Foam::label Foam::uniformGrid::wrap(const label i, const direction d) const
 }
 
 
-Foam::FixedList<Foam::label, 3> Foam::uniformGrid::ijk(const label g) const
+Foam::FixedList<Foam::label, 3> Foam::cartesianGrid::ijk(const label g) const
 {
     FixedList<label, 3> c;
     c[0] = g % n_[0];
@@ -233,7 +296,7 @@ Foam::FixedList<Foam::label, 3> Foam::uniformGrid::ijk(const label g) const
 }
 
 
-bool Foam::uniformGrid::within
+bool Foam::cartesianGrid::within
 (
     const FixedList<label, 3>& c,
     const label proc,
@@ -258,7 +321,7 @@ bool Foam::uniformGrid::within
 }
 
 
-Foam::labelList Foam::uniformGrid::around(const direction d, const label reach) const
+Foam::labelList Foam::cartesianGrid::around(const direction d, const label reach) const
 {
     const FixedList<label, 6>& box = boxes_[Pstream::myProcNo()];
     if (box[d] > box[3 + d]) return labelList();
@@ -277,7 +340,7 @@ Foam::labelList Foam::uniformGrid::around(const direction d, const label reach) 
 }
 
 
-Foam::labelList Foam::uniformGrid::cellsAround(const FixedList<label, 3>& reach) const
+Foam::labelList Foam::cartesianGrid::cellsAround(const FixedList<label, 3>& reach) const
 {
     const labelList i(around(0, reach[0])), j(around(1, reach[1])), k(around(2, reach[2]));
     labelList cells(i.size()*j.size()*k.size());
@@ -290,7 +353,7 @@ Foam::labelList Foam::uniformGrid::cellsAround(const FixedList<label, 3>& reach)
 }
 
 
-const Foam::uniformGrid::exchange& Foam::uniformGrid::exchangeFor
+const Foam::cartesianGrid::exchange& Foam::cartesianGrid::exchangeFor
 (
     const FixedList<label, 3>& reach
 ) const
@@ -338,7 +401,7 @@ const Foam::uniformGrid::exchange& Foam::uniformGrid::exchangeFor
 }
 
 
-Foam::scalarField Foam::uniformGrid::gather
+Foam::scalarField Foam::cartesianGrid::gather
 (
     const scalarField& local,
     const FixedList<label, 3>& reach
