@@ -88,14 +88,16 @@ def saved_bed(directory):
     return directory
 
 
-def make_layer(layer_directory, ranks=None):
-    """The default study's layer 1 in layer_directory; on `ranks` ranks (slabs along x) if given."""
+def make_layer(layer_directory, ranks=None, uniform_mesh=False):
+    """The default study's layer 1 in layer_directory; on `ranks` ranks (slabs along x) if given; on
+    uniform cells throughout (mesh/grading none) if uniform_mesh."""
     file = os.path.join(DEFAULT_STUDY, "system", "studyDict")
-    study = read_study_dict(file)
+    study = copy.deepcopy(read_study_dict(file))
     if ranks is not None:
-        study = copy.deepcopy(study)
         study["ranks"] = ranks
         study["decomposition"] = {"method": "simple", "split": [ranks, 1, 1]}
+    if uniform_mesh:
+        study["mesh"]["grading"] = None
     os.makedirs(layer_directory, exist_ok=True)
     return Layer(study, Geometry(study, file), 1, layer_directory, None, print, 600)
 

@@ -22,9 +22,11 @@ const char* const description =
     "floor solid below --floor-height, or the solid of the case below (--solid-below).\n"
     "With --uniform-band the cells are graded along z: uniform cells of --cell-size in the\n"
     "band (where metal can melt, move or land), growing by --expansion-ratio up to\n"
-    "--max-cell-size below and above it; over --solid-below the band also reaches every\n"
-    "cell of the case below whose metal is not pure (alpha in (1e-3, 1 - 1e-3)), so that\n"
-    "coarse cells start all solid or all gas. constant/voxeliseSummary then lists zNodes.";
+    "--max-cell-size below and above it. The band also reaches two cells above the highest\n"
+    "particle and, over --solid-below, one cell beyond every cell of the case below whose\n"
+    "metal is not pure (alpha in (1e-3, 1 - 1e-3)), so that the coarse cells start all\n"
+    "solid or all gas, and the height function's stencils at the metal start on uniform\n"
+    "cells. constant/voxeliseSummary then lists uniformBand (as widened) and zNodes.";
 
 struct VoxeliseOptions
 {
@@ -124,19 +126,45 @@ PreviousCase readPreviousCase(const std::filesystem::path& previousCase, const s
     return {std::move(grid), std::move(alpha)};
 }
 
-// The z grading of the options, its band widened to the mixed cells of the case below.
-std::optional<ZGrading> zGrading(const VoxeliseOptions& options, const std::optional<PreviousCase>& below)
+// The highest top of a particle in the window (across a periodic
+// direction: any), if any is.
+std::optional<double> highestParticleTop(const std::vector<Particle>& particles, const std::vector<double>& bounds,
+                                         const std::array<bool, 3>& periodic)
+{
+    std::optional<double> top;
+    for (const Particle& p : particles)
+    {
+        bool over = p.position.z() + p.radius > bounds[4] && p.position.z() - p.radius < bounds[5];
+        for (int axis = 0; axis < 2 && over; ++axis)
+            over = periodic[axis] || (p.position[axis] + p.radius > bounds[2 * axis]
+                                      && p.position[axis] - p.radius < bounds[2 * axis + 1]);
+        if (over)
+            top = std::max(top.value_or(bounds[4]), p.position.z() + p.radius);
+    }
+    return top;
+}
+
+// The z grading of the options, its band widened to hold every particle
+// with a pure gas cell above it (the cell above the highest metal and the
+// stencils that reach it: one more) and the mixed cells of the case below,
+// so that every graded cell starts all solid or all gas.
+std::optional<ZGrading> zGrading(const VoxeliseOptions& options, const std::vector<Particle>& particles,
+                                 const std::array<bool, 3>& periodic, const std::optional<PreviousCase>& below)
 {
     if (options.uniformBand.empty())
         return std::nullopt;
     ZGrading grading{options.uniformBand[0], options.uniformBand[1], options.expansionRatio, options.maxCellSize};
+    const double h = options.cellSize, bottom = options.bounds[4];
+    // Out to the uniform lattice's nodes, so the band stays whole cells.
+    auto nodeBelow = [&](double z) { return bottom + h * std::floor((z - bottom) / h + 1e-6); };
+    auto nodeAbove = [&](double z) { return bottom + h * std::ceil((z - bottom) / h - 1e-6); };
+    if (const auto top = highestParticleTop(particles, options.bounds, periodic))
+        grading.bandTop = std::max(grading.bandTop, nodeAbove(*top) + 2 * h);
     if (below)
         if (const auto mixed = mixedExtent(below->grid, below->alpha, 1e-3))
         {
-            // Out to the uniform lattice's nodes, so the band stays whole cells.
-            const double h = options.cellSize, bottom = options.bounds[4];
-            grading.bandBottom = std::min(grading.bandBottom, bottom + h * std::floor((mixed->first - bottom) / h + 1e-6));
-            grading.bandTop = std::max(grading.bandTop, bottom + h * std::ceil((mixed->second - bottom) / h - 1e-6));
+            grading.bandBottom = std::min(grading.bandBottom, nodeBelow(mixed->first) - h);
+            grading.bandTop = std::max(grading.bandTop, nodeAbove(mixed->second) + h);
         }
     return grading;
 }
@@ -166,13 +194,13 @@ void runVoxelise(const CLI::App& verb, const VoxeliseOptions& options, std::ostr
         usageError(verb, "--uniform-band takes ZLO ZHI with ZLO < ZHI");
     const std::optional<PreviousCase> below
         = solidBelow ? std::optional<PreviousCase>(readPreviousCase(*solidBelow, b, cellSize, periodic)) : std::nullopt;
-    const std::optional<ZGrading> grading = zGrading(options, below);
+    const DumpSnapshot snapshot = readLastSnapshot(dumpFile);
+    const std::optional<ZGrading> grading = zGrading(options, snapshot.particles, periodic, below);
     const CartesianGrid grid({b[0], b[2], b[4]}, {b[1], b[3], b[5]}, cellSize, periodic,
                              grading ? gradedZNodes(b[4], b[5], cellSize, *grading) : std::vector<double>{});
     checkMemory(grid);
     StagedDirectory staged(caseDir, options.overwrite);
 
-    const DumpSnapshot snapshot = readLastSnapshot(dumpFile);
     MetalFraction metal = voxelise(snapshot.particles, grid, floorHeight);
     if (below)
         addSolidBelow(metal, grid, below->grid, below->alpha);

@@ -8,7 +8,8 @@
 #     unknown placeholder or none for the ranks, a decomposition split that
 #     does not make `ranks` subdomains, a decomposition method Debian's
 #     OpenFOAM has only as a stub, a layer thickness that is not whole
-#     cells, a #calc (refused by file and line);
+#     cells, a mesh grading with an expansion ratio of 1 or a largest cell
+#     below the cell size, a #calc (refused by file and line);
 #   - between stages: a corrupt floor STL before raking, a truncated
 #     particle dump before the bed metrics.
 set -euo pipefail
@@ -52,6 +53,10 @@ study laser-model 's/^    model       firstHitGaussian;/    model       gaussian
 expect_failure laser-model "entry laser/model = 'gaussian'" "must be one of firstHitGaussian, surfaceGaussian"
 study thickness 's/^layerThickness  60e-6;/layerThickness  65e-6;/'
 expect_failure thickness "layerThickness = 6.5e-05 m is not a whole number of cells"
+study grading-ratio 's/^        expansionRatio  1.5;/        expansionRatio  1;/'
+expect_failure grading-ratio "entry mesh/grading/expansionRatio = '1'" "must be a number above 1"
+study grading-max 's/^        maxCellSize     50e-6;/        maxCellSize     5e-6;/'
+expect_failure grading-max "mesh/grading/maxCellSize = 5e-06 m is below mesh/cellSize = 1e-05 m"
 # The launcher and the decomposition: checked before any stage runs.
 study launcher 's/^launcher .*/launcher        "mpirun -np {np} -host {hosts}";/'
 expect_failure launcher "entry launcher = " "has the placeholders {hosts}, {np}; the only one is {ranks}"

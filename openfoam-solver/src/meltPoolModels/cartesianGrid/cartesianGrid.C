@@ -1,5 +1,7 @@
 #include "cartesianGrid.H"
 #include "ListListOps.H"
+
+#include <algorithm>
 #include "boundBox.H"
 #include "emptyPolyPatch.H"
 #include "cyclicPolyPatch.H"

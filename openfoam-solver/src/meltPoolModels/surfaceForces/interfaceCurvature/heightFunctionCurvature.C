@@ -41,7 +41,8 @@ bool Foam::interfaceCurvatures::heightFunction::columnHeight
     const FixedList<label, 3>& ijk,
     const label d,
     const label s,
-    scalar& H
+    scalar& H,
+    bool& nearGraded
 ) const
 {
     // The column from the gas end to the metal end: with the metal on the
@@ -55,16 +56,24 @@ bool Foam::interfaceCurvatures::heightFunction::columnHeight
     };
     auto isLowEnd = [&](const scalar v) { return s > 0 ? v <= tol : v >= 1 - tol; };
     auto isHighEnd = [&](const scalar v) { return s > 0 ? v >= 1 - tol : v <= tol; };
+    // The heights count cells of the column's own spacing.
+    const scalar h = grid_->width(d, ijk[d]);
+    auto uniform = [&](const label r)
+    {
+        const bool same = mag(grid_->width(d, grid_->wrap(ijk[d] + r, d)) - h) < 1e-6*h;
+        nearGraded = nearGraded || !same;
+        return same;
+    };
 
     label lo = 0;
     while (!isLowEnd(value(lo)))
     {
-        if (--lo < -maxColumnCells_) return false;
+        if (--lo < -maxColumnCells_ || !uniform(lo)) return false;
     }
     label hi = 0;
     while (!isHighEnd(value(hi)))
     {
-        if (++hi > maxColumnCells_) return false;
+        if (++hi > maxColumnCells_ || !uniform(hi)) return false;
     }
     scalar metal = 0;
     for (label r = lo; r <= hi; ++r)
@@ -73,7 +82,7 @@ bool Foam::interfaceCurvatures::heightFunction::columnHeight
     }
     // Distance of the interface from the low face of cell lo, in cells.
     const scalar fromLow = s > 0 ? (hi - lo + 1) - metal : metal;
-    H = (lo - 0.5 + fromLow)*grid_->width(d, ijk[d]);
+    H = (lo - 0.5 + fromLow)*h;
     return true;
 }
 
@@ -82,9 +91,15 @@ bool Foam::interfaceCurvatures::heightFunction::cellCurvature
 (
     const scalarField& a,
     const FixedList<label, 3>& ijk,
-    scalar& kappa
+    scalar& kappa,
+    bool& nearGraded
 ) const
 {
+    if (!grid_->uniformAround(ijk, 1))
+    {
+        nearGraded = true;
+        return false;
+    }
     // Youngs' normal: (1 2 1)-weighted central differences of alpha.
     vector g(Zero);
     for (direction d = 0; d < 3; ++d)
@@ -151,7 +166,7 @@ bool Foam::interfaceCurvatures::heightFunction::cellCurvature
                 FixedList<label, 3> c(ijk);
                 c[across[0]] += o1;
                 if (m2) c[across[1]] += o2;
-                complete = columnHeight(a, c, d, s, H[o1 + 1][o2 + 1]);
+                complete = columnHeight(a, c, d, s, H[o1 + 1][o2 + 1], nearGraded);
             }
         }
         if (!complete) continue;
@@ -235,7 +250,7 @@ Foam::interfaceCurvatures::heightFunction::curvature
     );
 
     // 0: none yet, 1: from its own heights, 2: an interface cell without
-    // (its columns failed, or its stencil reaches cells of another size
+    // (its columns failed, some of them (offBand) at cells of another size
     // than its own: graded cells, where heights of uniform spacing would
     // be wrong).
     List<char> state(N, char(0));
@@ -246,14 +261,8 @@ Foam::interfaceCurvatures::heightFunction::curvature
     {
         if (a[g] > pureTolerance_ && a[g] < 1 - pureTolerance_)
         {
-            const FixedList<label, 3> c(grid.ijk(g));
-            if (!grid.uniformAround(c, maxColumnCells_ + 1))
-            {
-                state[g] = 2;
-                failed.append(g);
-                ++offBand;
-            }
-            else if (cellCurvature(a, c, k[g]))
+            bool nearGraded = false;
+            if (cellCurvature(a, grid.ijk(g), k[g], nearGraded))
             {
                 state[g] = 1;
             }
@@ -261,6 +270,7 @@ Foam::interfaceCurvatures::heightFunction::curvature
             {
                 state[g] = 2;
                 failed.append(g);
+                offBand += nearGraded;
             }
         }
     }
@@ -314,8 +324,8 @@ Foam::interfaceCurvatures::heightFunction::curvature
     {
         reportedOffBand_ = true;
         Info<< "heightFunction: at t = " << mesh.time().timeName() << " "
-            << returnReduce(offBand, sumOp<label>()) << " interface cells lie within "
-            << maxColumnCells_ + 1 << " cells of cells of another size (graded"
+            << returnReduce(offBand, sumOp<label>()) << " interface cells without"
+            << " heights had stencils that reached cells of another size (graded"
             << " cells, outside the mesh's uniform band): they take their"
             << " neighbours' height-function curvature, else the smoothedAlpha"
             << " one (reported once; with debug every step)" << endl;

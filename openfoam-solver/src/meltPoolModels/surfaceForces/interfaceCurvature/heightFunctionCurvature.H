@@ -42,11 +42,14 @@ Description
     The mesh must be a Cartesian lattice (blockMesh hex blocks of
     axis-aligned cells in rows): checked on first use (cartesianGrid), a
     FatalError naming this entry otherwise. The heights assume uniform
-    spacing: an interface cell whose stencil (maxColumnCells + 1 cells
-    each way) reaches cells of another size than its own (a graded mesh's
+    spacing: where an interface cell's stencil reaches cells of another
+    size than its own (a graded mesh's
     coarse cells; the bridge keeps uniform cells where metal can melt,
-    move or land) is a cell without heights, whose curvature is its
-    neighbours' or the smoothedAlpha one (which holds on any mesh); the
+    move or land: Youngs' 3x3x3 block, or a column of heights along a
+    direction before it ends in pure cells) uses no heights there (a
+    column across the other directions may still serve); a cell left
+    without heights takes its neighbours' curvature or the smoothedAlpha
+    one (which holds on any mesh); the
     log says so the first time it happens, and with debug every step.
     Its sides may be symmetry planes (mirrored), cyclic (wrapped) or
     anything else (values of the boundary cell held). Decomposed, each
@@ -107,21 +110,28 @@ class heightFunction
     mutable bool reportedOffBand_;
 
     // The interface position along d in the column through cell ijk,
-    // relative to row r0's cell centre [m]; false if it is incomplete.
+    // relative to row r0's cell centre [m]; false if it is incomplete,
+    // and then nearGraded set if it reached a cell of another height
+    // along d than ijk's.
     bool columnHeight
     (
         const scalarField& a,
         const FixedList<label, 3>& ijk,
         const label d,
         const label s,
-        scalar& H
+        scalar& H,
+        bool& nearGraded
     ) const;
 
+    // The cell's height-function curvature; false if it has none, and
+    // then nearGraded set if a stencil of uniform spacing it needed
+    // reached a cell of another size.
     bool cellCurvature
     (
         const scalarField& a,
         const FixedList<label, 3>& ijk,
-        scalar& kappa
+        scalar& kappa,
+        bool& nearGraded
     ) const;
 
 public:
