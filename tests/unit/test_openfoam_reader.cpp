@@ -126,6 +126,18 @@ TEST(OpenFoamReader, GridOfAVoxelisedCase)
     const VoxelisedGrid edited = readVoxelisedGrid(dir.path());
     EXPECT_EQ(edited.bounds, (std::vector<double>{0, 3e-4, 0, 1.5e-4, -2e-05, 1e-4}));
     EXPECT_EQ(edited.cellSize, 5e-06);
+    EXPECT_FALSE(edited.grid({false, true, false}).graded());
+    // A graded grid's z nodes; a list that does not span the bounds is refused.
+    writeText(dir.path() / "constant" / "voxeliseSummary",
+              "bounds (0 3e-4 0 1.5e-4 -2e-05 1e-4);\ncellSize 5e-06;\nzNodes (-2e-05 -5e-06 0 5e-06 1e-05 1e-4);\n");
+    const CartesianGrid graded = readVoxelisedGrid(dir.path()).grid({false, true, false});
+    EXPECT_TRUE(graded.graded());
+    EXPECT_EQ(graded.cells(2), 5);
+    EXPECT_DOUBLE_EQ(graded.width(2, 4), 9e-5);
+    EXPECT_DOUBLE_EQ(graded.cellVolume(0), 5e-06 * 5e-06 * 1.5e-05);
+    writeText(dir.path() / "constant" / "voxeliseSummary",
+              "bounds (0 3e-4 0 1.5e-4 -2e-05 1e-4);\ncellSize 5e-06;\nzNodes (-2e-05 0 5e-05);\n");
+    EXPECT_THROW(readVoxelisedGrid(dir.path()).grid({false, true, false}), InputError);
 }
 
 TEST(OpenFoamReader, AFieldWithMisleadingCommentsIsReadCorrectly)
