@@ -227,7 +227,7 @@ def melt(case, environment, layer=None):
 
 def replay(log):
     """The steps of a finished run's log; its wall times are not in it: the CPU times stand for them."""
-    print("layer-cost: the warm-up's steps from %s: wall = CPU seconds" % log)
+    print("layer-cost: the steps of %s, read from the log: wall = CPU seconds" % log)
     with open(log) as lines:
         steps = parse(lines, log, lambda cpu: cpu)
     return steps, sum(s["cpu"] for s in steps)

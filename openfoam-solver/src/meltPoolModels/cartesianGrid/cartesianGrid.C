@@ -1,7 +1,5 @@
 #include "cartesianGrid.H"
 #include "ListListOps.H"
-
-#include <algorithm>
 #include "boundBox.H"
 #include "emptyPolyPatch.H"
 #include "cyclicPolyPatch.H"
@@ -10,6 +8,8 @@
 #include "PstreamBuffers.H"
 #include "symmetryPlanePolyPatch.H"
 #include "symmetryPolyPatch.H"
+
+#include <algorithm>
 
 
 namespace
