@@ -54,7 +54,7 @@ foamDictionary -entry courantCells -add gas "$work/unknown-courant-cells/system/
 expect_fatal unknown-courant-cells "courantCells gas: expected all"
 
 # The laser: an unknown model, a missing absorptivity, a beam direction
-# off the mesh axes and a graded mesh for the column-marching model.
+# off the mesh axes and a mesh that is not a Cartesian lattice for the column-marching model.
 fresh unknown-laser laser-track
 foamDictionary -entry heatSource -set surfaceGauss "$work/unknown-laser/constant/heatSourceProperties" > /dev/null
 expect_fatal unknown-laser "Unknown heatSource type surfaceGauss"
@@ -73,13 +73,15 @@ first_hit oblique-beam
 foamDictionary -entry firstHitGaussianCoeffs/direction -set "(0.1 0 -1)" "$work/oblique-beam/constant/heatSourceProperties" > /dev/null
 expect_fatal oblique-beam "Entry 'direction' .* in .*heatSourceProperties.* must lie along an axis of the mesh"
 
-rm -rf "$work/graded-laser"
-cp -r "$PBF_ROOT/cases/verification/laser-track" "$work/graded-laser"
-sed -i 's/simpleGrading (1 1 1)/simpleGrading (1 1 2)/' "$work/graded-laser/system/blockMeshDict"
-first_hit graded-laser
-(cd "$work/graded-laser" && ./Allclean && cp -r 0.orig 0 && blockMesh && setFields) > "$work/graded-laser.prepare.log" 2>&1 \
-    || { echo "FAIL graded-laser: could not prepare the case"; tail "$work/graded-laser.prepare.log"; }
-expect_fatal graded-laser "Entry 'heatSource firstHitGaussian' in .*heatSourceProperties.* needs a uniform Cartesian mesh"
+# The beam's columns on a mesh that is not a Cartesian lattice (turned 5
+# degrees about z: its cells are not axis-aligned; graded cells are fine).
+rm -rf "$work/rotated-laser"
+cp -r "$PBF_ROOT/cases/verification/laser-track" "$work/rotated-laser"
+first_hit rotated-laser
+(cd "$work/rotated-laser" && ./Allclean && cp -r 0.orig 0 && blockMesh && transformPoints -rollPitchYaw '(0 0 5)' \
+    && setFields) > "$work/rotated-laser.prepare.log" 2>&1 \
+    || { echo "FAIL rotated-laser: could not prepare the case"; tail "$work/rotated-laser.prepare.log"; }
+expect_fatal rotated-laser "Entry 'heatSource firstHitGaussian' in .*heatSourceProperties.* needs a Cartesian lattice mesh"
 
 # override_metal NAME ENTRY...: repeat entries after the material file's
 # #include in the metal's sub-dictionary (the later entry wins).
@@ -105,14 +107,14 @@ fresh sigma-twice static-droplet
 foamDictionary -entry sigma -set 1.5 "$work/sigma-twice/constant/transportProperties" > /dev/null
 expect_fatal sigma-twice "Entry 'sigma' of .* must be 0"
 
-# The height-function curvature on a mesh that is not uniform Cartesian
-# (graded cells), and an unknown curvature method.
-rm -rf "$work/graded-mesh"
-cp -r "$PBF_ROOT/cases/verification/static-droplet" "$work/graded-mesh"
-sed -i 's/simpleGrading (1 1 1)/simpleGrading (2 1 1)/' "$work/graded-mesh/system/blockMeshDict"
-(cd "$work/graded-mesh" && ./Allclean && cp -r 0.orig 0 && blockMesh && setAlphaField) > "$work/graded-mesh.prepare.log" 2>&1 \
-    || { echo "FAIL graded-mesh: could not prepare the case"; tail "$work/graded-mesh.prepare.log"; }
-expect_fatal graded-mesh "Entry 'curvature heightFunction' in .*surfaceProperties.* needs a uniform Cartesian mesh"
+# The height-function curvature on a mesh that is not a Cartesian lattice
+# (turned 5 degrees about the empty y), and an unknown curvature method.
+rm -rf "$work/rotated-mesh"
+cp -r "$PBF_ROOT/cases/verification/static-droplet" "$work/rotated-mesh"
+(cd "$work/rotated-mesh" && ./Allclean && cp -r 0.orig 0 && blockMesh && transformPoints -rollPitchYaw '(0 5 0)' \
+    && setAlphaField) > "$work/rotated-mesh.prepare.log" 2>&1 \
+    || { echo "FAIL rotated-mesh: could not prepare the case"; tail "$work/rotated-mesh.prepare.log"; }
+expect_fatal rotated-mesh "Entry 'curvature heightFunction' in .*surfaceProperties.* needs a Cartesian lattice mesh"
 
 fresh unknown-curvature static-droplet
 foamDictionary -entry forces/surfaceTension/curvature -set heightFunktion "$work/unknown-curvature/constant/surfaceProperties" > /dev/null
