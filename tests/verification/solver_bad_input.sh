@@ -108,13 +108,15 @@ foamDictionary -entry sigma -set 1.5 "$work/sigma-twice/constant/transportProper
 expect_fatal sigma-twice "Entry 'sigma' of .* must be 0"
 
 # The height-function curvature on a mesh that is not a Cartesian lattice
-# (turned 5 degrees about the empty y), and an unknown curvature method.
-rm -rf "$work/rotated-mesh"
-cp -r "$PBF_ROOT/cases/verification/static-droplet" "$work/rotated-mesh"
-(cd "$work/rotated-mesh" && ./Allclean && cp -r 0.orig 0 && blockMesh && transformPoints -rollPitchYaw '(0 5 0)' \
-    && setAlphaField) > "$work/rotated-mesh.prepare.log" 2>&1 \
-    || { echo "FAIL rotated-mesh: could not prepare the case"; tail "$work/rotated-mesh.prepare.log"; }
-expect_fatal rotated-mesh "Entry 'curvature heightFunction' in .*surfaceProperties.* needs a Cartesian lattice mesh"
+# (the top's x0 edge moved in by the depth: slanted cells), and an unknown
+# curvature method.
+rm -rf "$work/slanted-mesh"
+cp -r "$PBF_ROOT/cases/verification/static-droplet" "$work/slanted-mesh"
+sed -i 's/(0 0 \$width) (\$width 0 \$width) (\$width \$depth \$width) (0 \$depth \$width)/($depth 0 $width) ($width 0 $width) ($width $depth $width) ($depth $depth $width)/' \
+    "$work/slanted-mesh/system/blockMeshDict"
+(cd "$work/slanted-mesh" && ./Allclean && cp -r 0.orig 0 && blockMesh && setAlphaField) > "$work/slanted-mesh.prepare.log" 2>&1 \
+    || { echo "FAIL slanted-mesh: could not prepare the case"; tail "$work/slanted-mesh.prepare.log"; }
+expect_fatal slanted-mesh "Entry 'curvature heightFunction' in .*surfaceProperties.* needs a Cartesian lattice mesh"
 
 fresh unknown-curvature static-droplet
 foamDictionary -entry forces/surfaceTension/curvature -set heightFunktion "$work/unknown-curvature/constant/surfaceProperties" > /dev/null
