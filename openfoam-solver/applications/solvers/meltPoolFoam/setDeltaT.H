@@ -6,14 +6,16 @@
 // (1992), which keeps capillary waves of the shortest resolved wavelength
 // stable, times capillaryTimeStepCoeff (controlDict, default 1: the
 // criterion as published). With `courantCells metal` (default `all`,
-// interFoam's) maxCo holds only where metal is or moves (metalCourantNo.H)
-// and the whole domain is held to maxGasCo (default 1): the gas far from
-// the metal need not be time-accurate, only stable, which the implicit
-// (Euler) momentum equation with upwind-based convection and PISO's
-// pressure correction are at Courant numbers of order one; its alpha is
-// 0, so MULES there moves nothing, and the interface Courant limit (maxAlphaCo
-// where 0.01 < alpha < 0.99) keeps MULES's own bound wherever it moves
-// metal fraction.
+// interFoam's) maxCo holds only in the cells that hold metal
+// (metalCourantNo.H) and the whole domain, the gas, is held to maxGasCo
+// (default 1): the gas need not be time-accurate, only stable, which the
+// implicit (Euler) momentum equation with upwind-based convection and
+// PISO's pressure correction are at Courant numbers of order one. Argon
+// is 1/2800 as dense as the metal (the material files: 1.623 against 4490
+// kg/m^3), so its inertia hardly acts on the melt; where it
+// meets the metal, the interface Courant limit (maxAlphaCo wherever 0.01 <
+// alpha < 0.99, over all of those cells' faces) keeps MULES's bound, and
+// MULES's implicit predictor (MULESCorr) keeps alpha bounded in the gas.
 //
 // Thermal-only steps (selectStep.H): the diffusion number of the metal
 // cells (alpha > 0.5; sum over a cell's faces of kappa |Sf|/delta, over rhoCp V, times
