@@ -3,7 +3,11 @@
 # over a plate (0.3 x 0.2 mm, 10 um cells) voxelised, set up with the
 # settings of cases/single-layer-melt (its constant/ and system/: the
 # study's material, 360 W, binary output) and melted by one 0.2 mm track,
-# then cooled to 2.5 ms (about 40 s on one core). Checks:
+# then cooled until all metal is solid (the template's stopWhenSolid; a
+# droplet thrown off the pool can stay liquid in the argon for a
+# millisecond: with the template's maxGasCo 1 the metal was solid at 2.33
+# ms, with 2 at 2.98 ms; endTime 4 ms is the longest), about 40 s on one
+# core. Checks:
 #   1. at 0.25 ms, with the laser on, sample stops: the metal is still
 #      liquid (the solver's liquidFraction), non-zero exit, no output;
 #   2. at the latest time the metal has solidified and sample writes its
@@ -34,7 +38,7 @@ rm cfd/constant/surfaceProperties
 foamDictionary -entry boundaryField/zMin -set "{ type fixedValue; value uniform 298; }" cfd/0/T > /dev/null
 "$root/openfoam-solver/tools/makeScanPath" --start 50e-6 100e-6 0 --length 200e-6 --tracks 1 \
     --power 360 --speed 0.6 --out cfd/constant/scanPath
-foamDictionary cfd/system/controlDict -entry endTime -set 2.5e-3 > /dev/null
+foamDictionary cfd/system/controlDict -entry endTime -set 4e-3 > /dev/null
 foamDictionary cfd/system/controlDict -entry writeInterval -set 2.5e-4 > /dev/null
 (cd cfd && blockMesh > log.blockMesh 2>&1 && meltPoolFoam > log.meltPoolFoam 2>&1) \
     || { tail -n 30 cfd/log.meltPoolFoam; exit 1; }

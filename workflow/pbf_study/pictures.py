@@ -89,6 +89,34 @@ def pixel(view, point):
     return column, row
 
 
+# pvbatch's XOpenDisplay fails at times on a busy machine ("bad X server
+# connection", SIGABRT), the cause not found. Measured here with the
+# render of study.quick's layer 1 while other jobs ran: on Xvfb's display
+# :0, 3 of 4 renders failed with pvbatch started in a loop beside them, 1
+# of 4 with that loop's GPU probe off; on display :12, 1 of 6. The probe:
+# ParaView's MPI start-up (Open MPI's hwloc) opens the X displays :0, :1,
+# ... to look for GPUs, 57 connections a start (strace); HWLOC_COMPONENTS
+# =-gl turns it off, and this machine has no GPU. A render that lost its
+# display is started again.
+DISPLAY_ATTEMPTS = 4
+
+
+def _pvbatch_on_display(pvbatch, script, job, log, display=None):
+    env = dict(os.environ, HWLOC_COMPONENTS="-gl")
+    if display:
+        env["DISPLAY"] = display
+    command = [pvbatch] + (["--force-offscreen-rendering"] if display is None else []) + [script, job]
+    for attempt in range(1, DISPLAY_ATTEMPTS + 1):
+        try:
+            run(command, log, env=env)
+            return
+        except StageError:
+            with open(log, errors="replace") as out:
+                lost_display = "bad X server connection" in out.read()
+            if not lost_display or attempt == DISPLAY_ATTEMPTS:
+                raise
+
+
 def _pvbatch(script, job, log):
     """Runs pvbatch on script with the job: on the display, or in a private
     virtual X server (Xvfb picks a free display itself: two xvfb-run
@@ -102,7 +130,7 @@ def _pvbatch(script, job, log):
                          "PATH): install Debian's paraview and python3-paraview (etc/install-dependencies "
                          "installs them) or set PBF_PVBATCH to a ParaView's pvbatch" % wanted)
     if os.environ.get("DISPLAY"):
-        run([pvbatch, "--force-offscreen-rendering", script, job], log)
+        _pvbatch_on_display(pvbatch, script, job, log)
         return
     xvfb = shutil.which("Xvfb")
     if not xvfb:
@@ -121,7 +149,7 @@ def _pvbatch(script, job, log):
         if not number:
             with open(xvfb_log, errors="replace") as out:
                 raise StageError("Xvfb did not start (log: %s):\n%s" % (xvfb_log, out.read()[-2000:]))
-        run([pvbatch, script, job], log, env=dict(os.environ, DISPLAY=":" + number))
+        _pvbatch_on_display(pvbatch, script, job, log, display=":" + number)
     finally:
         server.terminate()
         server.wait()
