@@ -101,11 +101,12 @@ def pixel(view, point):
 DISPLAY_ATTEMPTS = 4
 
 
-def _pvbatch_on_display(pvbatch, script, job, log, display=None):
+def _pvbatch_on_display(pvbatch, script, job, log, private_display=None):
+    """pvbatch on the user's display (offscreen) or on our Xvfb's."""
     env = dict(os.environ, HWLOC_COMPONENTS="-gl")
-    if display:
-        env["DISPLAY"] = display
-    command = [pvbatch] + (["--force-offscreen-rendering"] if display is None else []) + [script, job]
+    if private_display:
+        env["DISPLAY"] = private_display
+    command = [pvbatch] + ([] if private_display else ["--force-offscreen-rendering"]) + [script, job]
     for attempt in range(1, DISPLAY_ATTEMPTS + 1):
         try:
             run(command, log, env=env)
@@ -149,7 +150,7 @@ def _pvbatch(script, job, log):
         if not number:
             with open(xvfb_log, errors="replace") as out:
                 raise StageError("Xvfb did not start (log: %s):\n%s" % (xvfb_log, out.read()[-2000:]))
-        _pvbatch_on_display(pvbatch, script, job, log, display=":" + number)
+        _pvbatch_on_display(pvbatch, script, job, log, private_display=":" + number)
     finally:
         server.terminate()
         server.wait()

@@ -12,10 +12,10 @@
 // implicit (Euler) momentum equation with upwind-based convection and
 // PISO's pressure correction are at Courant numbers of order one. Argon
 // is 1/2800 as dense as the metal (the material files: 1.623 against 4490
-// kg/m^3), so its inertia hardly acts on the melt; where it
-// meets the metal, the interface Courant limit (maxAlphaCo wherever 0.01 <
-// alpha < 0.99, over all of those cells' faces) keeps MULES's bound, and
-// MULES's implicit predictor (MULESCorr) keeps alpha bounded in the gas.
+// kg/m^3), so its inertia hardly acts on the melt. Where it meets the
+// metal, the interface Courant limit (maxAlphaCo wherever 0.01 < alpha <
+// 0.99, over all of those cells' faces) keeps MULES's bound, and MULES's
+// implicit predictor (MULESCorr) keeps alpha bounded in the gas.
 //
 // Thermal-only steps (selectStep.H): the diffusion number of the metal
 // cells (alpha > 0.5; sum over a cell's faces of kappa |Sf|/delta, over rhoCp V, times
