@@ -112,11 +112,12 @@ variable seed_psd   index 15485867
 variable xplat_lo   index 0.0         # platform start (supply ends here)
 variable xplat_hi   index 1.0e-3      # platform end = box end (x fixed)
 variable ylo        index 0.0
-variable yhi        index 0.3e-3      # periodic width
-variable zplat      index 0.0         # platform (and supply floor) z
+variable yhi        index 0.5e-3      # periodic width: >= 15 d50 (checked)
+variable zplat      index 0.0         # platform (and run-in floor) z
 variable zlo        index -0.05e-3    # box bottom: below the lowest floor point
-variable zhi        index 0.6e-3      # box top
+variable zhi        index 0.66e-3     # box top
 variable xsup       index 0.5e-3      # length of the powder supply (x)
+variable runin      index 0.2e-3      # blade travel over a flat floor before the platform
 
 # blade
 variable vblade     index 0.15        # [m/s] spec: 150 mm/s
@@ -125,15 +126,21 @@ variable tblade     index 0.1e-3      # [m] thickness (x)
 # blade top: 5 um below the box top (hblade computed below)
 
 # pouring the supply: npart particles placed at random without overlap in
-# the block xsup_lo..xplat_lo x ylo..yhi x zins_lo..zins_hi, with initial
-# vertical velocity vz0 (downwards, to shorten the fall: from 0.55 mm at
-# -0.1 m/s the fall takes ~4 ms instead of 10 ms; impact ~0.15 m/s, the
-# blade speed, and the JKR adhesion holds the particles where they land).
-variable npart      index 1500
-variable zins_lo    index 0.005e-3
-variable zins_hi    index 0.55e-3
+# the block xsup_lo..xsup_hi x ylo..yhi x zins_lo..zins_hi (above the
+# supply floor at the blade's height), with initial vertical velocity vz0
+# (downwards, to shorten the fall: from 0.55 mm at -0.1 m/s the fall takes
+# ~4 ms instead of 10 ms), into the box of blade, supply floor and gate,
+# without cohesion (see "1: pour the supply").
+variable npart      index 2900
+variable zins_lo    index 0.065e-3
+variable zins_hi    index 0.61e-3
 variable vz0        index -0.1
 variable gravity    index 9.81
+# dosing: npart must be at least dosing x the particles that fill the
+# run-in and the platform up to the blade at the packing fraction packing
+# (checked before the first step; see "dosing" below)
+variable dosing     index 1.5
+variable packing    index 0.55
 
 # material: Ti-15Mo-5Zr-3Al. PLACEHOLDERS as in in.pour_settle (see the
 # reasons there) until the material file exists:
@@ -212,6 +219,11 @@ variable gsd        index 1.35
 # lasts ~5.7e-7 s = 29 steps. dt on the command line overrides.
 variable dtfrac     index 0.2
 variable skin       index 10.0e-6      # neighbour skin [m] (~0.3 d50)
+# contact curvature of the platform floor [deg] (fix mesh/surface
+# curvature): neighbouring facets whose normals differ by less than this
+# are one surface (LIGGGHTS 3.8 doc/fix_mesh_surface.txt: contact history
+# carried from facet to facet, no edge or corner contact between them)
+variable curvature  index 10.0
 
 # run control
 variable tpour_min  index 4.0e-3       # [s] pour at least this long
@@ -249,15 +261,43 @@ variable dmax equal 2.0*v_r7
 variable vlim_p equal 1.0e-3*4.0/3.0*PI*v_r1^3
 variable vlim_r equal 1.0e-22
 
+# The periodic width: at least 15 median diameters, so that a particle's
+# periodic image is not among its neighbours' neighbours and the bed across
+# y holds enough particles for its coverage and packing (issue 14).
+variable width     equal ${yhi}-${ylo}
+variable widthmin  equal 15.0*${d50}
+if "${width} < ${widthmin}" then &
+    "print 'ERROR: in.rake: the periodic width yhi - ylo = ${width} m is less than 15 d50 = ${widthmin} m (d50 = ${d50} m): make yhi - ylo at least ${widthmin} m'" "quit 1"
+if "${runin} <= 0.0" then &
+    "print 'ERROR: in.rake: runin = ${runin} m: the blade travel over the run-in floor before the platform must be > 0'" "quit 1"
+# Dosing: the particles that fill the run-in and the platform up to the
+# blade at the packing fraction packing, (xplat_hi - xplat_lo + runin)
+# (yhi - ylo) gap packing / (mean particle volume), the mean over the PSD's
+# number distribution, 1 / sum(w_k / V_k) with w_k its mass fractions
+# (below). npart must be dosing times that, dosing >= 1.5: the surplus the
+# blade pushes past the platform end.
+variable vmean equal 1.0/(0.03040/v_r1^3+0.09990/v_r2^3+0.22353/v_r3^3+0.29234/v_r4^3+0.22353/v_r5^3+0.09990/v_r6^3+0.03040/v_r7^3)*4.0*PI/3.0
+variable nfill     equal ceil((${xplat_hi}-${xplat_lo}+${runin})*v_width*${gap}*${packing}/v_vmean)
+variable nrequired equal ceil(${dosing}*v_nfill)
+if "${dosing} < 1.5" then &
+    "print 'ERROR: in.rake: dosing = ${dosing}: the supply must hold at least 1.5 times the powder the run-in and the platform take (dosing >= 1.5)'" "quit 1"
+if "${npart} < ${nrequired}" then &
+    "print 'ERROR: in.rake: npart = ${npart} particles are too few for the run-in and the platform: filling x ${xplat_lo}-${runin}..${xplat_hi} m, y ${ylo}..${yhi} m up to the blade gap ${gap} m at packing ${packing} takes ${nfill} particles (mean volume ${vmean} m^3); with dosing = ${dosing} the supply needs npart >= ${nrequired}'" "quit 1"
+
 # sjkr's energy density (see "contact model" above)
 variable Estar        equal ${E}/(2.0*(1.0-${nu}*${nu}))
 variable sjkr_pulloff equal (9.0*${gamma}*v_Estar^2/(2.0*PI^2*0.25*${d50}))^(1.0/3.0)
 variable sjkr_k       index ${sjkr_pulloff}
 
-variable xsup_lo  equal ${xplat_lo}-${xsup}
+variable xsup_hi  equal ${xplat_lo}-${runin}           # supply end: gate, step
+variable xsup_lo  equal v_xsup_hi-${xsup}
 variable xblade0  equal v_xsup_lo-2.0e-6              # blade front, start
 variable xstop    equal ${xplat_hi}-2.0e-6            # blade front, stop
 variable xlo      equal v_xblade0-${tblade}-5.0e-6    # box start
+# past the platform end: a strip of two largest diameters where the
+# particles the blade pushes off are counted and deleted every rake
+# chunk (below), before they can leave the box
+variable xhi      equal ${xplat_hi}+2.0*v_dmax
 variable zblade   equal ${zplat}+${gap}
 variable hblade   equal ${zhi}-5.0e-6-v_zblade
 variable xraked   equal v_xstop-${tblade}             # blade back at stop
@@ -277,7 +317,9 @@ shell mkdir ${outdir}
 log ${outdir}/log.liggghts
 print "in.rake: gamma = ${gamma} J/m^2, E = ${E} Pa, dt = ${dt} s (${dtfrac} T_R, T_R = ${tR} s)"
 print "in.rake: contact model ${normal}, cohesion ${cohesion} (sjkr_k = ${sjkr_k} J/m^3, used by sjkr only)"
-print "in.rake: box x ${xlo} .. ${xplat_hi}, blade front ${xblade0} -> ${xstop} m in ${tmove} s (${nmove} steps), blade bottom z = ${zblade} m"
+print "in.rake: box x ${xlo} .. ${xhi}, blade front ${xblade0} -> ${xstop} m in ${tmove} s (${nmove} steps), blade bottom z = ${zblade} m"
+print "in.rake: supply x ${xsup_lo}..${xsup_hi} m on its floor at the blade bottom z = ${zblade} m, run-in floor x ${xsup_hi}..${xplat_lo} m at z = ${zplat} m, platform x ${xplat_lo}..${xplat_hi} m"
+print "in.rake: dosing: npart = ${npart}, the run-in and the platform take ${nfill} particles at packing ${packing}, dosing ${dosing} needs ${nrequired}"
 # the window in which the bed is measured (surface-bridge bed-metrics):
 # the raked region (below) over the full width, nominal floor, blade bottom
 print "in.rake: bed window x ${xplat_lo} ${xraked} y ${ylo} ${yhi} floor ${zplat} blade ${zblade}"
@@ -289,9 +331,17 @@ variable ysupply equal ${yhi}-${ylo}
 variable zsupply equal ${zins_hi}-${zins_lo}
 if "${xsup} <= ${dmax} || ${ysupply} <= ${dmax} || ${zsupply} <= ${dmax}" then &
     "print 'ERROR: in.rake: the PSD (d50 = ${d50} m, gsd = ${gsd}) has particles of diameter ${dmax} m, too large for the supply block they are inserted into: xsup = ${xsup} m, yhi - ylo = ${ysupply} m, zins_hi - zins_lo = ${zsupply} m; make d50 or gsd smaller or the block larger'" "quit 1"
+if "${zins_lo} <= ${zblade}" then &
+    "print 'ERROR: in.rake: zins_lo = ${zins_lo} m: the supply is poured from above its floor at the blade bottom zplat + gap = ${zblade} m; make zins_lo larger'" "quit 1"
 
 # meshes: written for this box by the python3 script
-shell python3 ${meshtool} floor ${outdir}/supply.stl ${xlo} ${xplat_lo} ${ylo} ${yhi} ${zplat}
+# The supply floor is at the blade bottom (zblade), so the blade takes
+# the whole supply with it; the step at its end goes down to the run-in
+# floor at zplat; the gate closes the supply while it is poured.
+shell python3 ${meshtool} floor ${outdir}/supply.stl ${xlo} ${xsup_hi} ${ylo} ${yhi} ${zblade}
+shell python3 ${meshtool} wall ${outdir}/step.stl ${xsup_hi} ${ylo} ${yhi} ${zplat} ${zblade}
+shell python3 ${meshtool} wall ${outdir}/gate.stl ${xsup_hi} ${ylo} ${yhi} ${zblade} $(v_zblade+v_hblade)
+shell python3 ${meshtool} floor ${outdir}/runin.stl ${xsup_hi} ${xplat_lo} ${ylo} ${yhi} ${zplat}
 shell python3 ${meshtool} blade ${outdir}/blade.stl ${xblade0} ${tblade} ${ylo} ${yhi} ${zblade} ${hblade}
 shell python3 ${meshtool} floor ${outdir}/floor_flat.stl ${xplat_lo} ${xplat_hi} ${ylo} ${yhi} ${zplat}
 print "in.rake: platform floor ${floor}"
@@ -309,7 +359,7 @@ newton          off
 communicate     single vel yes
 units           si
 
-region          domain block ${xlo} ${xplat_hi} ${ylo} ${yhi} ${zlo} ${zhi} units box volume_limit ${vlim_r}
+region          domain block ${xlo} ${xhi} ${ylo} ${yhi} ${zlo} ${zhi} units box volume_limit ${vlim_r}
 create_box      2 domain
 
 neighbor        ${skin} bin
@@ -324,16 +374,21 @@ fix m5 all property/global coefficientRollingFriction peratomtypepair 2 ${rfric}
 fix m6 all property/global jkrSurfaceEnergy peratomtypepair 2 ${gamma} ${gamma} ${gamma} ${gamma}
 fix m7 all property/global cohesionEnergyDensity peratomtypepair 2 ${sjkr_k} ${sjkr_k} ${sjkr_k} ${sjkr_k}
 
-pair_style gran model ${normal} tangential history cohesion ${cohesion} rolling_friction cdt
+# the pour: Hertz-Mindlin without cohesion (see "1: pour the supply")
+pair_style gran model hertz tangential history rolling_friction cdt
 pair_coeff * *
 
 timestep ${dt}
 
 fix supply all mesh/surface file ${outdir}/supply.stl type 2
-fix floor  all mesh/surface file ${floor} type 2
+fix step   all mesh/surface file ${outdir}/step.stl type 2
+fix gate   all mesh/surface file ${outdir}/gate.stl type 2
+fix runin  all mesh/surface file ${outdir}/runin.stl type 2
+# curvature: see "contact curvature of the platform floor" above
+fix floor  all mesh/surface file ${floor} type 2 curvature ${curvature} curvature_tolerant yes
 fix blade  all mesh/surface file ${outdir}/blade.stl type 2
-fix walls  all wall/gran model ${normal} tangential history cohesion ${cohesion} rolling_friction cdt &
-    mesh n_meshes 3 meshes supply floor blade
+fix walls  all wall/gran model hertz tangential history rolling_friction cdt &
+    mesh n_meshes 6 meshes supply step gate runin floor blade
 
 fix gravi all gravity ${gravity} vector 0.0 0.0 -1.0
 
@@ -348,7 +403,7 @@ fix pdd all particledistribution/discrete/massbased ${seed_psd} 7 &
     pts1 0.03040 pts2 0.09990 pts3 0.22353 pts4 0.29234 &
     pts5 0.22353 pts6 0.09990 pts7 0.03040
 
-region insreg block ${xsup_lo} ${xplat_lo} ${ylo} ${yhi} ${zins_lo} ${zins_hi} units box volume_limit ${vlim_r}
+region insreg block ${xsup_lo} ${xsup_hi} ${ylo} ${yhi} ${zins_lo} ${zins_hi} units box volume_limit ${vlim_r}
 
 # general keywords first, then the pack keywords (design.md)
 fix ins all insert/pack seed ${seed} distributiontemplate pdd verbose no &
@@ -370,50 +425,99 @@ compute vmaxc  all reduce max v_speed
 compute zbotc  all reduce min v_zbot
 compute ztopc  all reduce max v_ztop
 variable vmax  equal c_vmaxc
+variable insup atom x<${xsup_hi}
+variable vsup  atom v_insup*v_vol
+compute vsupc  all reduce sum v_vsup
 variable tsim  equal time
 
-thermo_style custom step v_tsim atoms ke c_vmaxc c_zbotc c_ztopc
+variable moving atom v_speed>${vtol}
+compute movc    all reduce sum v_moving
+thermo_style custom step v_tsim atoms ke c_vmaxc c_zbotc c_ztopc c_vsupc c_movc
 thermo_modify lost ignore norm no
 thermo ${thermo_every}
 
 # ------------------------------------------------------- 1: pour the supply
+# Without cohesion (Hertz-Mindlin, the pair style above) into the box of
+# blade, supply floor and gate, so that the powder packs densely (a
+# cohesive powder poured stays where it lands, a loose cake); once at rest
+# the cohesion is switched on and the gate removed.
 # insertion happens in the first step
 run 1
 variable natoms equal atoms
 variable ninserted equal ${natoms}
 print "in.rake: inserted ${ninserted} of npart = ${npart} particles"
-if "${ninserted} == 0" then &
-    "print 'ERROR: in.rake: no particles inserted: the PSD (d50 = ${d50} m, gsd = ${gsd}) and npart = ${npart} produce no particle that fits the supply block (x ${xsup_lo}..${xplat_lo}, z ${zins_lo}..${zins_hi} m)'" &
+if "${ninserted} < ${nrequired}" then &
+    "print 'ERROR: in.rake: only ${ninserted} of npart = ${npart} particles fit the supply block (x ${xsup_lo}..${xsup_hi}, z ${zins_lo}..${zins_hi} m), fewer than the ${nrequired} the dosing needs: raise zins_hi or xsup'" &
     "quit 1"
-if "${ninserted} < ${npart}" then &
-    "print 'WARNING: in.rake: only ${ninserted} of ${npart} particles fit the supply block; raise zins_hi or xsup'"
 
+# Twice: without cohesion until at rest (at least tpour_min, at most
+# tpour_max), then with it, the gate removed, until at rest again (at most
+# tsettle_max more: switched on, the cohesion pulls the contacts tighter;
+# seen at E 1e7: at rest after the first chunk). At rest: 99 % of the
+# particles slower than vtol; the last ones are a few on the top of the
+# heap, rolling without cohesion (seen: 50 of 1050 at up to 14 mm/s after
+# 10 ms at E 1e7), which the cohesion stops.
+# Switching: pair_style again makes a new pair style with a new contact
+# history (LIGGGHTS 3.8 builds the pair anew on every pair_style command;
+# model jkr keeps a contact's a_c from its first touch, so the history of
+# the Hertz contacts must not carry over); the walls likewise, without the
+# gate.
 run ${npour}
+variable tpour_end equal ${tpour_max}
+variable pour_phase loop 2
 label pour
-if "${vmax} < ${vtol}" then "jump SELF poured"
-if "${tsim} >= ${tpour_max}" then "print 'WARNING: in.rake: tpour_max reached before vmax < vtol'" "jump SELF poured"
+if "$(c_movc) <= $(0.01*atoms)" then "jump SELF poured"
+if "${tsim} >= ${tpour_end}" then "print 'WARNING: in.rake: pour phase ${pour_phase} (1 without, 2 with cohesion): at its time limit before 99 % of the particles were slower than vtol'" "jump SELF poured"
 run ${nchunk}
 jump SELF pour
 label poured
+if "${pour_phase} == 1" then &
+    "print 'POURED: without cohesion, t = $(time) s, $(c_movc) of $(atoms) particles faster than vtol, max speed $(c_vmaxc) m/s'" &
+    "pair_style gran model ${normal} tangential history cohesion ${cohesion} rolling_friction cdt" &
+    "pair_coeff * *" &
+    "unfix walls" &
+    "unfix gate" &
+    "fix walls all wall/gran model ${normal} tangential history cohesion ${cohesion} rolling_friction cdt mesh n_meshes 5 meshes supply step runin floor blade" &
+    "variable tpour_end equal $(time+v_tsettle_max)" &
+    "run ${nchunk}"
+next pour_phase
+jump SELF pour
 variable tpoured equal ${tsim}
 variable npoured equal ${natoms}
-print "POURED: t = ${tpoured} s, particles = ${npoured}, max speed = ${vmax} m/s, max(z+r) = $(c_ztopc) m"
+variable solidsupply equal c_vsupc/(${xsup}*v_width)
+print "POURED: t = ${tpoured} s, particles = ${npoured}, max speed = ${vmax} m/s, max(z+r) = $(c_ztopc) m, solid-equivalent height of the supply ${solidsupply} m above its floor ${zblade} m"
+# the heap as raked, for its packing fraction (surface-bridge bed-metrics
+# on a box inside it, README)
+write_dump all custom ${outdir}/heap.dump id type x y z radius vx vy vz &
+    modify sort id format "%d %d %.10g %.10g %.10g %.10g %.6g %.6g %.6g"
 
-# ------------------------------------------------------------ 2: rake
+# ----------------------------------------------------- 2: rake, 3: settle
+# In chunks of half a largest diameter of blade travel: after each the
+# particles past the platform end (x > xplat_hi), which the blade pushed
+# off, are counted and deleted, long before they could leave the box
+# (2 dmax further); a particle that leaves the box otherwise is "lost".
+# After the blade's stop the bed settles in the same chunks.
+variable nrake_chunk equal ceil(0.5*v_dmax/${vblade}/${dt})
+variable rake_end    equal $(step+v_nmove)
+variable blade_moving equal 1
+variable npast       equal 0
+variable tsettle_end equal 1.0e30
+variable ispast atom x>${xplat_hi}
 fix moveblade all move/mesh mesh blade linear ${vblade} 0.0 0.0
-run ${nmove}
-unfix moveblade
-variable traked equal ${tsim}
-variable nraked equal ${natoms}
-print "RAKED: blade stopped at t = ${traked} s, particles = ${nraked}"
-
-# ------------------------------------------------------------ 3: settle
-variable tsettle_end equal ${traked}+${tsettle_max}
-label settle
-if "${vmax} < ${vtol}" then "jump SELF settled"
-if "${tsim} >= ${tsettle_end}" then "print 'WARNING: in.rake: tsettle_max reached before vmax < vtol'" "jump SELF settled"
-run ${nchunk}
-jump SELF settle
+label rake
+variable nnext equal $(step+v_nrake_chunk)
+if "${blade_moving} == 1 && ${nnext} > ${rake_end}" then "variable nnext equal ${rake_end}"
+run ${nnext} upto
+group past variable ispast
+variable npast equal $(v_npast+count(past))
+delete_atoms group past compress no
+if "${blade_moving} == 1 && $(step) >= ${rake_end}" then &
+    "unfix moveblade" "variable blade_moving equal 0" "variable traked equal $(time)" &
+    "variable tsettle_end equal $(time+v_tsettle_max)" &
+    "print 'RAKED: blade stopped at t = $(time) s, particles = $(atoms), pushed past the end so far ${npast}'"
+if "${blade_moving} == 0 && ${vmax} < ${vtol}" then "jump SELF settled"
+if "${blade_moving} == 0 && ${tsim} >= ${tsettle_end}" then "print 'WARNING: in.rake: tsettle_max reached before vmax < vtol'" "jump SELF settled"
+jump SELF rake
 label settled
 
 # ------------------------------------------------------------------ output
@@ -428,21 +532,28 @@ compute vrc     all reduce sum v_vinr
 compute trc     all reduce max v_tinr
 compute tmc     all reduce sum v_tinr
 compute abc     all reduce sum v_above
-variable moving atom v_speed>${vtol}
-compute movc    all reduce sum v_moving
-thermo_style custom step v_tsim atoms c_vmaxc c_zbotc c_ztopc c_nrc c_vrc c_trc c_tmc c_abc c_movc
+# the mass account: every inserted particle is on the platform (the
+# window, x xplat_lo..xplat_hi), on the run-in, left on the supply (x <
+# xsup_hi), pushed past the end (counted above) or lost
+variable inwin  atom (x>=${xplat_lo})*(x<=${xplat_hi})
+variable inrun  atom (x>=${xsup_hi})*(x<${xplat_lo})
+compute winc    all reduce sum v_inwin
+compute runc    all reduce sum v_inrun
+compute supc    all reduce sum v_insup
+thermo_style custom step v_tsim atoms c_vmaxc c_zbotc c_ztopc c_nrc c_vrc c_trc c_tmc c_abc c_movc c_winc c_runc c_supc
 run 0
 variable tend    equal ${tsim}
 variable nfinal  equal ${natoms}
-variable nlost   equal ${ninserted}-${nfinal}
+variable nlost   equal ${ninserted}-${nfinal}-${npast}
 variable area    equal (${xraked}-${xplat_lo})*(${yhi}-${ylo})
 variable nreg    equal c_nrc
 variable hsolid  equal c_vrc/${area}
 variable ztopmax equal c_trc
 variable ztopmean equal c_tmc/(c_nrc+1.0e-300)
-print "RAKED: t = ${tend} s, particles = ${nfinal} (inserted ${ninserted}, lost ${nlost}: pushed off the platform end x = ${xplat_hi} or out of the box), max speed = $(c_vmaxc) m/s, $(c_movc) particles faster than vtol = ${vtol} m/s"
+print "RAKED: t = ${tend} s, particles = ${nfinal} (inserted ${ninserted}, pushed past the platform end x = ${xplat_hi} ${npast}, lost otherwise ${nlost}), max speed = $(c_vmaxc) m/s, $(c_movc) particles faster than vtol = ${vtol} m/s"
 print "RAKED: min(z-r) = $(c_zbotc) m (platform ${zplat}), blade bottom ${zblade} m"
 print "RAKED: raked region x ${xplat_lo}..${xraked} m: ${nreg} particles, solid-equivalent thickness ${hsolid} m, max(z+r) ${ztopmax} m, mean(z+r) ${ztopmean} m, $(c_abc) particles with z+r > zblade + dmax (${dmax} m)"
+print "MASS: inserted ${ninserted} platform $(c_winc) runin $(c_runc) supply $(c_supc) past ${npast} lost ${nlost}"
 
 write_dump all custom ${outdir}/particles.dump id type x y z radius vx vy vz &
     modify sort id format "%d %d %.10g %.10g %.10g %.10g %.6g %.6g %.6g"

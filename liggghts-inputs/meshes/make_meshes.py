@@ -16,6 +16,12 @@
         make LIGGGHTS see duplicate elements (design.md); the bar is
         continued by its periodic image instead.
 
+    make_meshes.py wall OUT.stl X YLO YHI ZLO ZHI [CELL]
+        a vertical wall: the rectangle YLO..YHI x ZLO..ZHI in the plane
+        x = X, normal -x, without end caps (y periodic, as the blade);
+        in.rake's gate in front of the supply while it is poured, and the
+        step from the supply floor down to the run-in floor.
+
     make_meshes.py check-floor FLOOR.stl VERDICT.in XLO XHI YLO YHI ZMIN ZMAX
         checks that FLOOR.stl (ASCII or binary STL) is a surface over the
         platform XLO..XHI x YLO..YHI strictly between ZMIN and ZMAX: it
@@ -117,6 +123,15 @@ def blade(out, xf, thick, ylo, yhi, zb, height, cell=50e-6):
     return tris
 
 
+def wall(out, x, ylo, yhi, zlo, zhi, cell=50e-6):
+    if not (yhi > ylo and zhi > zlo):
+        sys.exit("make_meshes.py wall: need YHI > YLO and ZHI > ZLO")
+    tris = quad((x, ylo, zlo), (x, ylo, zhi), (x, yhi, zhi), (x, yhi, zlo),
+                ncell(zhi - zlo, cell), ncell(yhi - ylo, cell))
+    write_stl(out, "wall", tris)
+    return tris
+
+
 class NotASurface(Exception):
     pass
 
@@ -202,7 +217,7 @@ def write_floor_verdict(argv):
 
 
 def main(argv):
-    if len(argv) < 2 or argv[1] not in ("floor", "blade", "check-floor"):
+    if len(argv) < 2 or argv[1] not in ("floor", "blade", "wall", "check-floor"):
         sys.exit(__doc__)
     if argv[1] == "check-floor":
         write_floor_verdict(argv)
@@ -212,6 +227,10 @@ def main(argv):
         if len(nums) not in (5, 6):
             sys.exit(__doc__)
         tris = floor(out, *nums)
+    elif kind == "wall":
+        if len(nums) not in (5, 6):
+            sys.exit(__doc__)
+        tris = wall(out, *nums)
     else:
         if len(nums) not in (6, 7):
             sys.exit(__doc__)

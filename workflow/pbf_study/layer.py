@@ -83,6 +83,7 @@ class Layer:
         dump = os.path.join(tmp, "particles.dump")
         if not os.path.isfile(dump):
             raise StageError("LIGGGHTS wrote no particles.dump (log: %s)" % self.log("dem"))
+        self.mass_account(tmp)
         # ParaView: this LIGGGHTS build has no VTK dump.
         run([bridge(), "particles-vtp", "--dump", dump, "--out", os.path.join(tmp, "particles.vtp")],
             self.log("dem-vtp"))
@@ -92,7 +93,7 @@ class Layer:
         s, g = self.study, self.geometry
         powder, supply, raking = s["powder"], s["supply"], s["raking"]
         seed, seed_psd = layer_seeds(powder["seed"], self.number)
-        zplat = g.platform(self.number)
+        zplat, zblade = g.platform(self.number), g.blade(self.number)
         return {
             "outdir": outdir,
             "meshtool": project_file("liggghts-inputs", "meshes", "make_meshes.py"),
@@ -100,10 +101,13 @@ class Layer:
             "seed": seed, "seed_psd": seed_psd,
             "xplat_lo": 0, "xplat_hi": number(g.length), "ylo": 0, "yhi": number(g.width),
             "zplat": number(zplat), "zlo": number(g.bottom),
-            "zins_lo": number(zplat + 5e-6), "zins_hi": number(zplat + supply["height"]),
-            "zhi": number(zplat + supply["height"] + 5e-5),
+            # the supply is poured onto its floor at the blade's height
+            "zins_lo": number(zblade + 5e-6), "zins_hi": number(zblade + supply["height"]),
+            "zhi": number(zblade + supply["height"] + 5e-5),
             "xsup": supply["length"], "npart": supply["particles"],
+            "dosing": supply["dosingFactor"], "packing": supply["layerPacking"],
             "vblade": raking["bladeSpeed"], "gap": raking["gap"], "dtfrac": raking["timeStepFraction"],
+            "runin": raking["runIn"],
             "dens": powder["density"], "E": powder["youngsModulus"], "nu": powder["poissonsRatio"],
             "rest": powder["restitution"], "fric": powder["friction"], "rfric": powder["rollingFriction"],
             "gamma": powder["surfaceEnergy"], "d50": powder["d50"], "gsd": powder["gsd"],
@@ -129,6 +133,20 @@ class Layer:
     def bed_metrics(self):
         with open(self.path("bed", "bed-metrics.csv")) as file:
             return next(csv.DictReader(file))
+
+    def mass_account(self, dem=None):
+        """in.rake's account of the layer's particles (the MASS line of its log in dem/), checked to close."""
+        log = os.path.join(dem or self.path("dem"), "log.liggghts")
+        with open(log) as file:
+            lines = [line.split() for line in file if line.startswith("MASS: ")]
+        if len(lines) != 1 or len(lines[0]) != 13:
+            raise StageError("%s: expected one line 'MASS: inserted N platform N runin N supply N past N lost N'" % log)
+        words = lines[0]
+        account = {name: int(value) for name, value in zip(words[1::2], words[2::2])}
+        parts = sum(account[name] for name in ("platform", "runin", "supply", "past", "lost"))
+        if parts != account["inserted"] or account["lost"] < 0:
+            raise StageError("%s: the particles do not add up: %s" % (log, " ".join(words[1:])))
+        return account
 
     # -------------------------------------------------------------- cfd
     def cfd(self, tmp):

@@ -17,6 +17,8 @@ LAYER_COLUMNS = [
     "voxelisedParticleVolume_m3", "solidBelowVolume_m3", "metalVolumeIn_m3", "metalVolumeOut_m3",
     "sampledMetalVolume_m3", "sampledSolidVolume_m3", "meanSurfaceHeight_m", "Sa_m", "Sq_m", "Sz_m",
     "detachedMetalCreatedFraction",
+    "particlesInserted", "particlesOnPlatform", "particlesOnRunIn", "particlesLeftOnSupply",
+    "particlesPushedPastEnd", "particlesLost",
 ]
 TRACK_COLUMNS = [
     "layer", "track", "depth_m", "width_m", "length_m", "peakTemperature_K",
@@ -37,6 +39,7 @@ def _csv_rows(pattern):
 
 def layer_row(layer):
     bed = layer.bed_metrics()
+    account = layer.mass_account()
     voxelised = read_dictionary(layer.path("cfd", "constant", "voxeliseSummary"))
     volume_in, volume_out = layer.metal_volumes()
     surface = layer.surface()
@@ -67,6 +70,15 @@ def layer_row(layer):
         # since the start, over the powder volume; empty without the
         # function object in the CFD template.
         "detachedMetalCreatedFraction": dispersion[-1]["detachedMetalChangeFraction"] if dispersion else "",
+        # The dem stage's particles: on the platform (x 0..length), on the
+        # run-in, left on the supply, pushed past the platform end, lost
+        # otherwise; they add up to the inserted (Layer.mass_account).
+        "particlesInserted": account["inserted"],
+        "particlesOnPlatform": account["platform"],
+        "particlesOnRunIn": account["runin"],
+        "particlesLeftOnSupply": account["supply"],
+        "particlesPushedPastEnd": account["past"],
+        "particlesLost": account["lost"],
     }
 
 

@@ -9,6 +9,7 @@ entry, says what it means, and for a mistyped keyword suggests the
 intended one.
 """
 import difflib
+import math
 import os
 import shlex
 import string
@@ -130,10 +131,15 @@ SCHEMA = {
         "length": (length, "length of the powder supply at the platform edge [m]"),
         "height": (length, "height of the supply's insertion block [m]"),
         "particles": (count, "particles poured into the supply per layer"),
+        "dosingFactor": (_number(float, lambda v: v >= 1.5, "a number >= 1.5"),
+                         "supply powder over the powder that fills the run-in and the platform up to the blade "
+                         "(>= 1.5: the surplus the blade pushes past the platform end)"),
+        "layerPacking": (fraction, "packing fraction of a full layer, for the dosing"),
     },
     "raking": {
         "bladeSpeed": (length, "blade speed [m/s]"),
         "gap": (length, "blade height above the nominal layer top [m]"),
+        "runIn": (length, "blade travel over a flat floor between the supply and the platform [m]"),
         "timeStepFraction": (fraction, "DEM time step as a fraction of the Rayleigh time"),
     },
     "laser": {
@@ -200,4 +206,41 @@ def read_study_dict(file):
         raise StudyDictError("%s: decomposition/split (%d %d %d) makes %d subdomains, but ranks is %d: make "
                              "their product equal to ranks"
                              % (file, *subdomains, subdomains[0] * subdomains[1] * subdomains[2], study["ranks"]))
+    check_powder_fits(study, file)
     return study
+
+
+# The mass fractions of in.rake's seven size classes d50 gsd^(0.75 k),
+# k = -3..3 (its PSD section and in.pour_settle derive them).
+SIZE_CLASS_MASS_FRACTIONS = (0.03040, 0.09990, 0.22353, 0.29234, 0.22353, 0.09990, 0.03040)
+
+
+def mean_particle_volume(d50, gsd):
+    """The number-mean particle volume of in.rake's PSD: 1 / sum(w_k / V_k)."""
+    return 1.0 / sum(w / (math.pi / 6 * (d50 * gsd ** (0.75 * k)) ** 3)
+                     for k, w in zip(range(-3, 4), SIZE_CLASS_MASS_FRACTIONS))
+
+
+def particles_required(study):
+    """(particles that fill the run-in and the platform up to the blade, dosingFactor times that), as in.rake."""
+    supply, powder = study["supply"], study["powder"]
+    fill = math.ceil((study["domain"]["length"] + study["raking"]["runIn"]) * study["domain"]["width"]
+                     * study["raking"]["gap"] * supply["layerPacking"]
+                     / mean_particle_volume(powder["d50"], powder["gsd"]))
+    return fill, math.ceil(supply["dosingFactor"] * fill)
+
+
+def check_powder_fits(study, file):
+    """The periodic width holds 15 median diameters; the supply holds the powder for the platform."""
+    width, d50 = study["domain"]["width"], study["powder"]["d50"]
+    if width < 15 * d50:
+        raise StudyDictError("%s: domain/width = %g m is less than 15 powder/d50 = %g m: make the periodic width "
+                             "at least %g m (the DEM's and the CFD's)" % (file, width, 15 * d50, 15 * d50))
+    fill, required = particles_required(study)
+    supply = study["supply"]
+    if supply["particles"] < required:
+        raise StudyDictError(
+            "%s: supply/particles = %d is too few: the run-in (raking/runIn) and the platform (domain/length x "
+            "domain/width) filled up to the blade gap at supply/layerPacking %g take %d particles; with "
+            "supply/dosingFactor %g the supply needs at least %d particles"
+            % (file, supply["particles"], supply["layerPacking"], fill, supply["dosingFactor"], required))
