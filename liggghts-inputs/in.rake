@@ -1,12 +1,14 @@
 # in.rake -- rake one powder layer over the build platform (stage 2 of
 # ../shared/spec/process-study.md; issue 3, items 4 and 6)
 #
-# A powder supply is poured into a box at the platform edge (x < xplat_lo)
-# and settles there; a blade (STL mesh, fix move/mesh linear) then moves
-# along +x at vblade = 150 mm/s with its bottom edge gap = 60 um above the
-# platform, spreading the powder over the platform; the surplus is pushed
-# off the end of the platform (x = xhi, a fixed boundary: those particles
-# are deleted and counted as "lost"); the bed settles and is written.
+# A powder supply is poured, without cohesion, onto a supply floor at the
+# blade's height between the blade and a gate, and packs densely; then the
+# cohesion is switched on and the gate removed (issue 14, item 4). A blade
+# (STL mesh, fix move/mesh linear) moves along +x at vblade = 150 mm/s
+# with its bottom edge gap = 60 um above the platform, takes the whole
+# supply down a step onto a flat run-in floor and over the platform; the
+# surplus is pushed past the end of the platform (x > xplat_hi: counted and
+# deleted); the bed settles and is written, with a mass account.
 # Contact: Hertz-Mindlin with JKR adhesion, the project's model jkr
 # (contact-models/README.md), particle-particle and particle-wall, with
 # rolling resistance cdt.
@@ -43,22 +45,29 @@
 #
 # Geometry (x raking direction, y across, periodic; z up; design.md):
 #
-#   z ^        blade (moves +x)
-#     |      |###|
-#     |      |###|    supply pile
-#     |      |###|  ::::::::::::
-#     |  gap |###| ::::::::::::::
-#     +------+---+--------------+--------------------------------+--> x
-#   xlo   xblade0        xsup_lo     xplat_lo (0)          xplat_hi = xhi
-#            supply floor (flat)   |      platform floor (${floor})
+#   z ^    blade (moves +x)
+#     |   |###|             | gate (while pouring)
+#     |   |###| ::::::::::: |
+#     |   |###| ::supply::: |
+#     |   +---+-------------+ supply floor at zblade = zplat + gap
+#     |                     | step
+#     +---------------------+---------+----------------------+.......> x
+#   xlo  xblade0      xsup_lo    xsup_hi  xplat_lo (0)    xplat_hi    xhi
+#                                 run-in floor    platform floor  past the
+#                                 (flat, zplat)   (${floor})      end
 #
-#   - supply floor: flat mesh at zplat from xlo to xplat_lo, always
-#     generated; platform floor: -var floor FILE.stl (any STL surface over
-#     xplat_lo..xplat_hi x ylo..yhi), default ${outdir}/floor_flat.stl,
-#     flat at zplat, which the deck writes.
-#     Both and the blade are in ONE fix wall/gran (design.md). Where the
-#     two floors meet (x = xplat_lo) a particle touching both edges gets
-#     an edge contact from each: a small local stiffening, no leak.
+#   - supply floor: flat mesh at zblade from xlo to xsup_hi = xplat_lo -
+#     runin, with the step (a vertical wall) down to zplat at xsup_hi, and
+#     the gate above it while the supply is poured; run-in floor: flat at
+#     zplat from xsup_hi to xplat_lo; all generated. Platform floor: -var
+#     floor FILE.stl (any STL surface over xplat_lo..xplat_hi x ylo..yhi),
+#     default ${outdir}/floor_flat.stl, flat at zplat, which the deck
+#     writes. All meshes are in ONE fix wall/gran (design.md). Where two
+#     meshes meet a particle touching both edges gets an edge contact from
+#     each: a small local stiffening, no leak.
+#   - past the end: xplat_hi..xhi = xplat_hi + 2 dmax, no floor; the
+#     particles there are counted and deleted every half a largest
+#     diameter of blade travel.
 #   - blade: a bar of thickness tblade and height hblade (up to just below
 #     the box top), spanning y exactly ylo..yhi without end caps (the
 #     periodic image continues it; caps on the periodic faces would be
@@ -67,32 +76,40 @@
 #     platform level and the effective gap (zblade - local floor height) is
 #     for the bridge's bed metrics.
 #   - the blade starts just behind the supply (front at xsup_lo - 2 um) and
-#     stops with its front 2 um before xhi; then it stays there and the bed
-#     settles. "Raked region" below: xplat_lo .. (blade back at its stop).
+#     stops with its front 2 um before xplat_hi; then it stays there and
+#     the bed settles. "Raked region" below: xplat_lo .. (blade back at its
+#     stop).
 #
-# Defaults and run time (one core, this machine): platform 1.0 x 0.3 mm,
-# 1500 particles (~ twice the powder of a 60 um layer at 40 % packing),
-# supply 0.5 mm long. Measured (seed defaults, gamma 8e-3, E 1e9): pour
-# 10 ms (to tpour_max; then 0.07 m/s max speed), rake 10 ms, settle 10 ms
-# (to tsettle_max); 1.5e6 steps, 650 s wall on a shared core (340 s CPU);
-# 201 particles left, 1299 pushed off the end, 84 in the raked region
-# (coverage 0.16: cases/powder-bed-raking/README.md explains why the bed
-# is this sparse). ~2-4e6 particle-steps/s.
-# Scaling: the cost is ~ (particles) x (steps); steps ~ (xsup + platform
-# length) / vblade / dt + pour + settle. For a longer platform scale
-# npart with the platform area (and xsup / zins_hi to hold the powder);
-# for a wider y scale npart with yhi. Raising E by k multiplies the steps
-# by sqrt(k) (dt ~ 1/sqrt(E)).
+# Defaults: platform 1.0 x 0.5 mm after a 0.2 mm run-in, 2610 particles
+# (dosing 1.5 of the 1738 that fill run-in and platform up to the blade at
+# packing 0.55), supply 0.5 mm long. Measured with the deck before issue
+# 14 (platform 1.0 x 0.3 mm, no run-in, 1500 particles poured cohesive onto
+# a supply floor at zplat; seed defaults, gamma 8e-3, E 1e9): 1.5e6 steps,
+# 650 s wall on a shared core (340 s CPU), ~2-4e6 particle-steps/s; 1299
+# pushed off the end, 84 in the raked region (coverage 0.16:
+# cases/powder-bed-raking/README.md). The present defaults are not
+# measured (about 1.7x the particles, a 10 % longer stroke). In the quick
+# study's setting (E 1e7, platform 0.4 x 0.48 mm, run-in 0.1 mm, 1050
+# particles, one core): 19.6 s CPU against 6.3 s for its setting before
+# (0.4 x 0.3 mm, 300 particles); of the 1050, 1018 pushed past the end, 24
+# on the platform, 8 on the run-in, none on the supply, none lost.
+# Scaling: the cost is ~ (particles) x (steps); steps ~ (xsup + runin +
+# platform length) / vblade / dt + pour + settle. The dosing check says
+# how many particles a platform needs; xsup / zins_hi must hold them.
+# Raising E by k multiplies the steps by sqrt(k) (dt ~ 1/sqrt(E)).
 #
 # Bad input (tests/liggghts/rake_bad_input.sh): an "ERROR: in.rake: ..."
 # line naming the parameter or file, exit status 1, before LIGGGHTS' own
-# commands meet the value: npart < 1; d50 <= 0; gsd < 1; a PSD whose
-# largest particles do not fit the supply block; a platform floor that
-# does not exist, is empty, is not an STL file, has no or degenerate
-# triangles, does not cover the platform (extent or holes) or is not
-# between the box bottom and the blade (make_meshes.py check-floor); an
-# insertion that places no particle all the same -> "no particles
-# inserted". gamma <= 0 -> model jkr's error naming jkrSurfaceEnergy.
+# commands meet the value: gamma <= 0; E <= 0; npart < 1; d50 <= 0;
+# gsd < 1; a periodic width below 15 d50; curvature outside (0, 60] deg;
+# runin <= 0; dosing < 1.5; npart below dosing x the particles the run-in
+# and the platform take (the message gives both numbers); a PSD whose
+# largest particles do not fit the supply block; zins_lo at or below the
+# supply floor; a platform floor that does not exist, is empty, is not an
+# STL file, has no or degenerate triangles, does not cover the platform
+# (extent or holes) or is not between the box bottom and the blade
+# (make_meshes.py check-floor); fewer particles inserted than the dosing
+# needs (after the first step).
 #
 # Number of processes: insert/pack inserts a different realisation on a
 # different number of MPI ranks; compare runs at equal rank counts.
@@ -131,7 +148,7 @@ variable tblade     index 0.1e-3      # [m] thickness (x)
 # (downwards, to shorten the fall: from 0.55 mm at -0.1 m/s the fall takes
 # ~4 ms instead of 10 ms), into the box of blade, supply floor and gate,
 # without cohesion (see "1: pour the supply").
-variable npart      index 2900
+variable npart      index 2610        # dosing 1.5 needs 2607 (below)
 variable zins_lo    index 0.065e-3
 variable zins_hi    index 0.61e-3
 variable vz0        index -0.1
@@ -157,8 +174,7 @@ variable rfric      index 0.05
 # 3 pi gamma R*, contact-models/README.md), particle-particle and
 # particle-wall. DEFAULT 8e-3 J/m^2 IS NOT CALIBRATED: it is the middle of
 # the study's sweep (7-10 mJ/m^2) until cases/angle-of-repose gives the
-# fitted value; pass it with -var gamma. gamma <= 0: model jkr stops at
-# the first run with an error naming jkrSurfaceEnergy.
+# fitted value; pass it with -var gamma (> 0, checked).
 variable gamma      index 8.0e-3
 # Young's modulus, REDUCED for speed (item 6 of issue 3). Bulk alloy
 # 44-80 GPa; here E = 1e9 Pa for particles and walls (dt ~ E^(-1/2): the
@@ -219,11 +235,24 @@ variable gsd        index 1.35
 # lasts ~5.7e-7 s = 29 steps. dt on the command line overrides.
 variable dtfrac     index 0.2
 variable skin       index 10.0e-6      # neighbour skin [m] (~0.3 d50)
-# contact curvature of the platform floor [deg] (fix mesh/surface
-# curvature): neighbouring facets whose normals differ by less than this
-# are one surface (LIGGGHTS 3.8 doc/fix_mesh_surface.txt: contact history
-# carried from facet to facet, no edge or corner contact between them)
-variable curvature  index 10.0
+# contact curvature of the platform floor [deg], fix mesh/surface's
+# curvature (LIGGGHTS 3.8 doc/fix_mesh_surface.txt, surface_mesh_I.h):
+# neighbouring facets whose normals differ by less than this are one
+# surface: the contact history goes on from facet to facet and their shared
+# edge gives no contact of its own; across a steeper fold the edge is a
+# contact and the history starts anew. LIGGGHTS' default is 0.26 deg
+# (cos = 1 - 1e-5), made for CAD meshes. On a sampled rough floor (the
+# 10 um lattice of tests/tools/make_sampled_floor.sh, 0.4 x 0.48 mm) the
+# folds between neighbouring facets are (quantiles 10/25/50/75/90 %)
+# 0.2/2.7/10/23/36 deg: below ~5 deg the noise of the iso-surface on flat
+# ground, above ~10 deg the caps' curvature (spacing / cap radius
+# 10/25 um = 23 deg). 5 deg joins the first (35 % of the folds, against
+# 10 % at the default) and keeps the second as edges; over a fold below
+# 5 deg with no edge contact a sphere sinks at most R (1 - cos 2.5 deg) =
+# 0.03 um for the largest (R = 31 um), below its contact overlaps.
+# curvature_tolerant stays "no": a sliver triangle with an angle above
+# 180 - 5 deg stops LIGGGHTS ("Bad mesh"); the lattice's largest is 128 deg.
+variable curvature  index 5.0
 
 # run control
 variable tpour_min  index 4.0e-3       # [s] pour at least this long
@@ -242,6 +271,12 @@ variable thermo_every index 2000       # steps
 # exit status 1, after the deck's own ERROR line.
 # The powder: the PSD must give particles (checked before the first
 # formula that divides by a radius).
+# The contact parameters: the pour runs without model jkr, so its own
+# check of gamma would come only after it.
+if "${gamma} <= 0.0" then &
+    "print 'ERROR: in.rake: gamma = ${gamma} J/m^2: the JKR surface energy must be > 0'" "quit 1"
+if "${E} <= 0.0" then &
+    "print 'ERROR: in.rake: E = ${E} Pa: the Young modulus must be > 0'" "quit 1"
 if "${npart} < 1" then &
     "print 'ERROR: in.rake: npart = ${npart}: the number of particles to insert must be at least 1'" "quit 1"
 if "${d50} <= 0.0" then &
@@ -268,6 +303,8 @@ variable width     equal ${yhi}-${ylo}
 variable widthmin  equal 15.0*${d50}
 if "${width} < ${widthmin}" then &
     "print 'ERROR: in.rake: the periodic width yhi - ylo = ${width} m is less than 15 d50 = ${widthmin} m (d50 = ${d50} m): make yhi - ylo at least ${widthmin} m'" "quit 1"
+if "${curvature} <= 0.0 || ${curvature} > 60.0" then &
+    "print 'ERROR: in.rake: curvature = ${curvature} deg: the contact curvature of the platform floor must be in (0, 60] deg (fix mesh/surface)'" "quit 1"
 if "${runin} <= 0.0" then &
     "print 'ERROR: in.rake: runin = ${runin} m: the blade travel over the run-in floor before the platform must be > 0'" "quit 1"
 # Dosing: the particles that fill the run-in and the platform up to the
@@ -385,7 +422,7 @@ fix step   all mesh/surface file ${outdir}/step.stl type 2
 fix gate   all mesh/surface file ${outdir}/gate.stl type 2
 fix runin  all mesh/surface file ${outdir}/runin.stl type 2
 # curvature: see "contact curvature of the platform floor" above
-fix floor  all mesh/surface file ${floor} type 2 curvature ${curvature} curvature_tolerant yes
+fix floor  all mesh/surface file ${floor} type 2 curvature ${curvature}
 fix blade  all mesh/surface file ${outdir}/blade.stl type 2
 fix walls  all wall/gran model hertz tangential history rolling_friction cdt &
     mesh n_meshes 6 meshes supply step gate runin floor blade

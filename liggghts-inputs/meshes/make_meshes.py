@@ -94,13 +94,19 @@ def write_stl(path, name, tris):
         f.write("endsolid %s\n" % name)
 
 
+def rectangle(out, name, corners, sides, cell):
+    """A planar rectangle (corners counter-clockwise seen from its normal,
+    sides the lengths of its first two edges) in cells of about `cell`."""
+    tris = quad(*corners, ncell(sides[0], cell), ncell(sides[1], cell))
+    write_stl(out, name, tris)
+    return tris
+
+
 def floor(out, xlo, xhi, ylo, yhi, z, cell=50e-6):
     if not (xhi > xlo and yhi > ylo):
         sys.exit("make_meshes.py floor: need XHI > XLO and YHI > YLO")
-    tris = quad((xlo, ylo, z), (xhi, ylo, z), (xhi, yhi, z), (xlo, yhi, z),
-                ncell(xhi - xlo, cell), ncell(yhi - ylo, cell))
-    write_stl(out, "floor", tris)
-    return tris
+    return rectangle(out, "floor", ((xlo, ylo, z), (xhi, ylo, z), (xhi, yhi, z), (xlo, yhi, z)),
+                     (xhi - xlo, yhi - ylo), cell)
 
 
 def blade(out, xf, thick, ylo, yhi, zb, height, cell=50e-6):
@@ -126,10 +132,8 @@ def blade(out, xf, thick, ylo, yhi, zb, height, cell=50e-6):
 def wall(out, x, ylo, yhi, zlo, zhi, cell=50e-6):
     if not (yhi > ylo and zhi > zlo):
         sys.exit("make_meshes.py wall: need YHI > YLO and ZHI > ZLO")
-    tris = quad((x, ylo, zlo), (x, ylo, zhi), (x, yhi, zhi), (x, yhi, zlo),
-                ncell(zhi - zlo, cell), ncell(yhi - ylo, cell))
-    write_stl(out, "wall", tris)
-    return tris
+    return rectangle(out, "wall", ((x, ylo, zlo), (x, ylo, zhi), (x, yhi, zhi), (x, yhi, zlo)),
+                     (zhi - zlo, yhi - ylo), cell)
 
 
 class NotASurface(Exception):

@@ -6,7 +6,8 @@
 # (tests/liggghts/paraview_reads_particles.py); bed-metrics.csv has a row
 # per seed with coverage and packing fraction in (0, 1], then their mean and
 # standard deviation, which equal those of the rows; runs.csv accounts for
-# every inserted particle; a height-map PNG per seed.
+# every inserted particle (the deck's mass account closes); a height-map
+# PNG per seed.
 set -euo pipefail
 export PBF_ROOT=$1 PBF_BUILD_DIR=$2
 work=$(mktemp -d)
@@ -36,8 +37,9 @@ for name in ("coverage", "packingFraction"):
           and abs(float(std[name]) - statistics.stdev(values)) < 1e-9,
           "%s mean %s, std %s of the rows" % (name, mean[name], std[name]))
 for run in csv.DictReader(open("results/runs.csv")):
-    check(int(run["left"]) + int(run["pushedOff"]) == int(run["inserted"]) > 0,
-          "seed %s: %s inserted = %s left + %s pushed off, in %s s"
-          % (run["seed"], run["inserted"], run["left"], run["pushedOff"], run["wallTime_s"]))
+    parts = ("onPlatform", "onRunIn", "leftOnSupply", "pushedPastEnd", "lost")
+    check(sum(int(run[k]) for k in parts) == int(run["inserted"]) > 0,
+          "seed %s: %s inserted = %s, in %s s"
+          % (run["seed"], run["inserted"], " + ".join("%s %s" % (run[k], k) for k in parts), run["wallTime_s"]))
 sys.exit(status)
 PY

@@ -6,7 +6,11 @@
 #   a PSD that gives no particles: npart 0, d50 <= 0, gsd < 1, particles
 #   larger than the supply block; a platform floor STL that does not exist,
 #   is empty, is garbage, has no triangles, does not cover the platform, or
-#   lies above the blade; gamma 0.
+#   lies above the blade; gamma 0, E < 0; a periodic width below 15 d50;
+#   a supply that does not hold dosing (1.5) times the powder of the
+#   run-in and the platform (the error says how many particles it needs),
+#   a dosing factor below 1.5, no run-in, a supply poured from below its
+#   floor, a contact curvature outside (0, 60] deg.
 # Each run stops before the first time step (about a second).
 set -euo pipefail
 root="$(cd "${1:-$(dirname "$0")/../..}" && pwd)"
@@ -17,14 +21,14 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 
-# floors: the deck's platform is x 0..1e-3, y 0..0.3e-3 at z = 0, blade
+# floors: the deck's platform is x 0..1e-3, y 0..0.5e-3 at z = 0, blade
 # bottom at 60 um
 : > empty.stl
 echo "this is not a mesh" > garbage.stl
 printf 'solid nothing\nendsolid nothing\n' > no_triangles.stl
-python3 "$meshtool" floor half.stl 0 0.5e-3 0 0.3e-3 0 > /dev/null
-python3 "$meshtool" floor high.stl 0 1e-3 0 0.3e-3 80e-6 > /dev/null
-python3 "$meshtool" floor good.stl 0 1e-3 0 0.3e-3 0 > /dev/null
+python3 "$meshtool" floor half.stl 0 0.5e-3 0 0.5e-3 0 > /dev/null
+python3 "$meshtool" floor high.stl 0 1e-3 0 0.5e-3 80e-6 > /dev/null
+python3 "$meshtool" floor good.stl 0 1e-3 0 0.5e-3 0 > /dev/null
 
 status=0
 # expect LABEL 'TEXT THE FIRST ERROR LINE MUST CONTAIN' [-var NAME VALUE ...]
@@ -58,6 +62,15 @@ expect floor_garbage    "floor $work/garbage.stl .*not an STL file" -var floor "
 expect floor_no_triangles "floor $work/no_triangles.stl .*no triangles" -var floor "$work/no_triangles.stl"
 expect floor_too_small  "floor $work/half.stl .*does not cover the platform" -var floor "$work/half.stl"
 expect floor_above_gap  "floor $work/high.stl .*not strictly between" -var floor "$work/high.stl"
-expect gamma_zero       'jkrSurfaceEnergy.*must be > 0'             -var gamma 0 -var floor "$work/good.stl"
+expect gamma_zero       'ERROR: in.rake: gamma = 0 J/m^2'           -var gamma 0 -var floor "$work/good.stl"
+expect E_negative       'ERROR: in.rake: E = -1e9 Pa'               -var E -1e9
+# the deck's default platform, run-in and width (1.0 + 0.2 mm x 0.5 mm, gap
+# 60 um) at packing 0.55 take 1738 particles: dosing 1.5 needs 2607
+expect width_narrow     'ERROR: in.rake: the periodic width yhi - ylo = 0.0003 m is less than 15 d50 = 0.0004785 m' -var yhi 0.3e-3
+expect supply_too_small 'ERROR: in.rake: npart = 2000 particles are too few.*takes 1738 particles.*needs npart >= 2607' -var npart 2000
+expect dosing_below     'ERROR: in.rake: dosing = 1.2'              -var dosing 1.2
+expect runin_zero       'ERROR: in.rake: runin = 0 m'               -var runin 0
+expect pour_below_floor 'ERROR: in.rake: zins_lo = 3e-5 m'           -var zins_lo 3e-5
+expect curvature_large  'ERROR: in.rake: curvature = 90 deg'        -var curvature 90
 [ "$status" -eq 0 ] && echo "rake_bad_input: all checks passed" || echo "rake_bad_input: FAILED"
 exit "$status"

@@ -1,19 +1,31 @@
 #!/usr/bin/env bash
-# A tiny raking run of liggghts-inputs/in.rake with the project's LIGGGHTS
-# (model jkr): 300 particles poured into a 0.2 mm supply, raked over a
-# 0.4 x 0.3 mm platform at the spec's 150 mm/s and 60 um gap, over the
-# deck's flat floor or over FLOOR.stl (any surface over the platform, such
-# as the solidified surface `surface-bridge sample` writes, with the supply
-# floor and the blade's reference height zplat = ZPLAT, e.g. the surface's
-# highest point, so that the blade clears it by the full gap):
+# A small raking run of liggghts-inputs/in.rake with the project's LIGGGHTS
+# (model jkr), the quick study's dem stage: 1050 particles (dosing 1.5)
+# poured into a 0.2 mm supply, raked over a 0.1 mm run-in and a
+# 0.4 x 0.48 mm platform (15 d50 wide) at the spec's 150 mm/s and 60 um
+# gap, over the deck's flat floor or over FLOOR.stl (any surface over the
+# platform, such as the solidified surface `surface-bridge sample` writes,
+# with the run-in floor and the blade's reference height zplat = ZPLAT,
+# e.g. the surface's highest point, so that the blade clears it by the
+# full gap):
 #     rake_smoke.sh PROJECT_ROOT SURFACE_BRIDGE [FLOOR.stl ZPLAT]
 # Checks that LIGGGHTS reports no mesh warning or error, and physical facts of
 # the final bed (particles.dump and the deck's log):
-#   1. conservation: every inserted particle is either in the final dump or
-#      counted as lost by the deck, and none is lost before the blade moves
-#      (a leak through the floor would show there); losses happen only at
-#      the platform end x = xplat_hi, where the blade pushes the surplus
-#      off (checked: every particle still present has x <= xplat_hi);
+#   0. a dense supply: the heap as raked (heap.dump, poured without cohesion,
+#      then cohesive) has a packing fraction >= 0.55 in a box inside it
+#      (one largest diameter from its walls and floor, up to its
+#      solid-equivalent height; exact sphere volumes by surface-bridge
+#      bed-metrics): 0.55 is about the random loose packing of frictional
+#      spheres (Onoda and Liniger 1990, Phys. Rev. Lett. 64, 2727: 0.555),
+#      the least a poured, non-cohesive powder reaches; a cohesive powder
+#      poured as a cake stays far below it;
+#   1. the mass account closes exactly: the deck's MASS line, inserted =
+#      on the platform + on the run-in + left on the supply + pushed past
+#      the end + lost, with the first three counted again here from the
+#      dump's positions; none lost (a leak through a floor would show);
+#      none left on the supply (its floor is at the blade's height), none
+#      lost before the blade moves; the dump holds what the deck counts,
+#      every particle at x <= xplat_hi;
 #   2. at rest: at least 98 % of the particles slower than vtol = 1 mm/s
 #      (1/150 of the blade speed) and none faster than 30 mm/s. Not "all
 #      below 1 mm/s": LIGGGHTS' rolling model cdt does not resist twisting
@@ -21,7 +33,7 @@
 #      keep spinning about the vertical (seen: one particle circling its
 #      neighbour at ~17 mm/s for 30 ms without decay);
 #   3. none below the floor beyond a small overlap: z - r >= h(x, y) - 1 um
-#      for every particle, h the floor under its centre (the supply floor
+#      for every particle, h the floor under its centre (the run-in floor
 #      zplat for x < 0, else the platform floor: zplat or FLOOR.stl). A
 #      sphere that does not penetrate a surface has its centre at least r
 #      above the surface point straight below it, whatever the slope. The
@@ -52,13 +64,14 @@ cd "$work"
 # E 1e7 instead of the deck's 1e9: 10x fewer steps (dt ~ E^(-1/2)), so the
 # test stays below a minute; the checks are of the raking's mechanics, not
 # of the bed's figures (cases/powder-bed-raking measures those)
-zplat=${4:-0.0} gap=60.0e-6 xplat_hi=0.4e-3
-# The supply is poured in 5..350 um above zplat, in a box 450 um high.
-above() { python3 -c "print($zplat + $1)"; }
+zplat=${4:-0.0} gap=60.0e-6 xplat_hi=0.4e-3 yhi=0.48e-3 runin=0.1e-3
+# The supply is poured 5..500 um above its floor at the blade's height, in
+# a box reaching 550 um above it.
+above() { python3 -c "print($zplat + $gap + $1)"; }
 if ! stdbuf -o0 "$PBF_LIGGGHTS" -in "$root/liggghts-inputs/in.rake" -log none \
     -var outdir out -var meshtool "$root/liggghts-inputs/meshes/make_meshes.py" -var E 1.0e7 \
-    -var npart 300 -var xsup 0.2e-3 -var xplat_hi "$xplat_hi" -var zhi "$(above 0.45e-3)" \
-    -var zins_lo "$(above 5e-6)" -var zins_hi "$(above 0.35e-3)" -var tpour_min 3.0e-3 -var tpour_max 5.0e-3 \
+    -var npart 1050 -var xsup 0.2e-3 -var xplat_hi "$xplat_hi" -var yhi "$yhi" -var runin "$runin" \
+    -var zhi "$(above 0.55e-3)" -var zins_lo "$(above 5e-6)" -var zins_hi "$(above 0.5e-3)" \
     -var tsettle_max 5.0e-3 -var zplat "$zplat" -var gap "$gap" ${floor_stl:+-var floor "$floor_stl"} \
     >rake.log 2>&1
 then
@@ -66,11 +79,13 @@ then
     echo "rake_smoke: LIGGGHTS failed"
     exit 1
 fi
-grep -E '^(in.rake|POURED|RAKED|WARNING)' rake.log || true
+grep -E '^(in.rake|POURED|RAKED|MASS|WARNING)' rake.log || true
 
-python3 - out/particles.dump rake.log "$zplat" "$gap" "$xplat_hi" "$floor_stl" <<'PY'
-import re, sys
-dump, log, zplat, gap, xplat_hi, floor_stl = sys.argv[1], sys.argv[2], *map(float, sys.argv[3:6]), sys.argv[6]
+python3 - out/particles.dump rake.log "$zplat" "$gap" "$xplat_hi" "$runin" "$yhi" "$bridge" "$floor_stl" <<'PY'
+import csv, os, re, subprocess, sys
+dump, log = sys.argv[1], sys.argv[2]
+zplat, gap, xplat_hi, runin, yhi = map(float, sys.argv[3:8])
+bridge, floor_stl = sys.argv[8], sys.argv[9]
 text = open(log).read()
 def grab(pattern):
     m = re.search(pattern, text)
@@ -78,8 +93,11 @@ def grab(pattern):
         sys.exit("rake_smoke: FAIL: no line matching %r in the log" % pattern)
     return m.groups()
 ninserted, = map(int, grab(r"in.rake: inserted (\d+) of npart"))
-npoured, = map(int, grab(r"POURED: .*particles = (\d+),"))
-nfinal, nins2, nlost = map(int, grab(r"RAKED: t = \S+ s, particles = (\d+) \(inserted (\d+), lost (-?\d+)"))
+npoured, hsupply = grab(r"POURED: t = .*particles = (\d+),.* solid-equivalent height of the supply (\S+) m")
+npoured, hsupply = int(npoured), float(hsupply)
+nfinal, = map(int, grab(r"RAKED: t = \S+ s, particles = (\d+) \(inserted"))
+account = dict(zip(("inserted", "platform", "runin", "supply", "past", "lost"), map(int, grab(
+    r"MASS: inserted (\d+) platform (\d+) runin (\d+) supply (\d+) past (\d+) lost (-?\d+)"))))
 xlo_r, xhi_r = map(float, grab(r"raked region x (\S+)\.\.(\S+) m:"))
 rows = []
 with open(dump) as f:
@@ -89,7 +107,6 @@ cols = lines[i].split()[2:]
 for l in lines[i + 1:]:
     if l.strip():
         rows.append(dict(zip(cols, map(float, l.split()))))
-r7 = max(r["radius"] for r in rows)
 dmax = 2 * 0.5 * 31.9e-6 * 1.35 ** 2.25          # largest class of the PSD
 status = 0
 def check(ok, what):
@@ -100,13 +117,43 @@ def check(ok, what):
 
 mesh_problems = [l for l in text.splitlines() if re.match(r"(WARNING|ERROR)", l) and "mesh" in l.lower()]
 check(not mesh_problems, "no mesh warning or error in the log%s" % "".join("\n     " + l for l in mesh_problems))
-check(ninserted == 300, "inserted %d of 300 particles" % ninserted)
+check(ninserted == 1050, "inserted %d of 1050 particles" % ninserted)
 check(npoured == ninserted, "none lost while pouring and settling the supply (%d of %d)" % (npoured, ninserted))
-check(len(rows) == nfinal and nfinal + nlost == ninserted,
-      "dump holds %d particles = inserted %d - lost %d" % (len(rows), ninserted, nlost))
-xmax = max(r["x"] + 0 * r["radius"] for r in rows)
+
+# 0. the heap's packing fraction, exactly, in a box inside it
+heap_box = (-runin - 0.2e-3 + dmax, -runin - dmax, zplat + gap + dmax, zplat + gap + hsupply)
+metrics = os.path.join(os.path.dirname(os.path.abspath(dump)), "heap-metrics")
+def heap_packing(x0, x1, z0, z1):
+    subprocess.run([bridge, "bed-metrics", "--dump", os.path.join(os.path.dirname(dump), "heap.dump"),
+                    "--out", metrics, "--window", repr(x0), repr(x1), "0", repr(yhi), "--floor-height", repr(z0),
+                    "--blade-height", repr(z1), "--periodic", "y"], check=True, stdout=subprocess.DEVNULL)
+    with open(os.path.join(metrics, "bed-metrics.csv")) as f:
+        packing = float(next(csv.DictReader(f))["packingFraction"])
+    subprocess.run(["rm", "-rf", metrics], check=True)
+    return packing
+packing = heap_packing(*heap_box)
+check(packing >= 0.55, "dense supply: packing fraction %.3f >= 0.55 inside the heap (x %.4g..%.4g m, z %.4g..%.4g m)"
+      % ((packing,) + heap_box))
+print("info heap: packing fraction %.3f of the layer one gap thick on its floor (x %.4g..%.4g m)"
+      % (heap_packing(-runin - 0.2e-3, -runin, zplat + gap, zplat + 2 * gap), -runin - 0.2e-3, -runin))
+
+# 1. the mass account
+counted = {"platform": sum(0 <= r["x"] <= xplat_hi for r in rows),
+           "runin": sum(-runin <= r["x"] < 0 for r in rows), "supply": sum(r["x"] < -runin for r in rows)}
+check(all(counted[k] == account[k] for k in counted),
+      "the dump's particles on the platform, run-in, supply %s are the deck's %s"
+      % ([counted[k] for k in counted], [account[k] for k in counted]))
+parts = sum(account[k] for k in ("platform", "runin", "supply", "past", "lost"))
+check(account["inserted"] == ninserted and parts == ninserted,
+      "mass account closes: inserted %d = platform %d + run-in %d + supply %d + past the end %d + lost %d"
+      % (ninserted, account["platform"], account["runin"], account["supply"], account["past"], account["lost"]))
+check(len(rows) == nfinal == ninserted - account["past"] - account["lost"],
+      "dump holds %d particles = inserted - past the end - lost" % len(rows))
+check(account["lost"] == 0, "none lost (%d)" % account["lost"])
+check(account["supply"] == 0, "none left on the supply (%d)" % account["supply"])
+check(account["past"] > 0, "the surplus pushed past the platform end (%d)" % account["past"])
+xmax = max(r["x"] for r in rows)
 check(xmax <= xplat_hi, "all remaining particles on the box side of the platform end (max x %.4g m <= %.4g m)" % (xmax, xplat_hi))
-check(0 <= nlost < ninserted, "lost (pushed off the platform end) %d" % nlost)
 
 speeds = sorted((r["vx"] ** 2 + r["vy"] ** 2 + r["vz"] ** 2) ** 0.5 for r in rows)
 slow = sum(s < 1e-3 for s in speeds)
@@ -119,7 +166,7 @@ if floor_stl:
     triangles = [vertices[k:k + 3] for k in range(0, len(vertices), 3)]
 def floor_under(x, y):
     """The floor's height under (x, y): the highest facet there."""
-    if x < 0 or not triangles:
+    if x < 0 or not triangles:   # the run-in and the supply: flat at zplat and above
         return zplat
     top = None
     for a, b, c in triangles:

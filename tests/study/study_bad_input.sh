@@ -8,7 +8,9 @@
 #     unknown placeholder or none for the ranks, a decomposition split that
 #     does not make `ranks` subdomains, a decomposition method Debian's
 #     OpenFOAM has only as a stub, a layer thickness that is not whole
-#     cells, a #calc (refused by file and line);
+#     cells, a #calc (refused by file and line), a periodic width below
+#     15 d50, a supply too small for the run-in and the platform (the
+#     message says how many particles it needs), a dosing factor below 1.5;
 #   - between stages: a corrupt floor STL before raking, a truncated
 #     particle dump before the bed metrics.
 set -euo pipefail
@@ -52,6 +54,14 @@ study laser-model 's/^    model       firstHitGaussian;/    model       gaussian
 expect_failure laser-model "entry laser/model = 'gaussian'" "must be one of firstHitGaussian, surfaceGaussian"
 study thickness 's/^layerThickness  60e-6;/layerThickness  65e-6;/'
 expect_failure thickness "layerThickness = 6.5e-05 m is not a whole number of cells"
+# The powder and the domain: (0.9 + 0.2 mm run-in) x 0.5 mm up to the 60 um
+# gap at packing 0.55 take 1593 particles; dosing 1.5 needs 2390.
+study width 's/^    width       0.5e-3; .*/    width       0.3e-3;/'
+expect_failure width "domain/width = 0.0003 m is less than 15 powder/d50 = 0.0004785 m"
+study supply 's/^    particles   2400;/    particles   1500;/'
+expect_failure supply "supply/particles = 1500 is too few" "take 1593 particles" "needs at least 2390 particles"
+study dosing 's/^    dosingFactor 1.5; .*/    dosingFactor 1.2;/'
+expect_failure dosing "entry supply/dosingFactor = '1.2'" "must be a number >= 1.5"
 # The launcher and the decomposition: checked before any stage runs.
 study launcher 's/^launcher .*/launcher        "mpirun -np {np} -host {hosts}";/'
 expect_failure launcher "entry launcher = " "has the placeholders {hosts}, {np}; the only one is {ranks}"
