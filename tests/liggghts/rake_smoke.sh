@@ -50,7 +50,7 @@
 #      ParaView's reader sees every particle with its id, type, position,
 #      radius and velocity exactly as in the dump
 #      (paraview_reads_particles.py).
-# Runs in ~15-30 s on one core.
+# Runs in ~20 s of CPU on one core (the quick study's dem stage: 19.6 s).
 set -euo pipefail
 root="$(cd "${1:-$(dirname "$0")/../..}" && pwd)"
 bridge="$2"
