@@ -32,10 +32,14 @@
 #     particles.dump   text dump of the final state, header
 #                      "ITEM: ATOMS id type x y z radius vx vy vz " (SI),
 #                      sorted by id, type 1; what surface-bridge reads
-#     floor.stl, supply.stl, blade.stl   the meshes as used (the blade at
-#                      its start position; blade_final.stl at its end
-#                      position, written by dump mesh/stl); ParaView opens STL
-#     log.liggghts     with the lines "RAKED: ..." (figures below)
+#     heap.dump        the supply as raked (dense, cohesive), same columns
+#     floor_flat.stl, supply.stl, step.stl, gate.stl, runin.stl, blade.stl
+#                      the meshes as used (the blade at its start position);
+#                      meshes_final_<step>.stl, all of them at the end
+#                      (write_dump mesh/stl); ParaView opens STL
+#     log.liggghts     with the lines "POURED: ...", "RAKED: ..." and
+#                      "MASS: inserted N platform N runin N supply N past N
+#                      lost N", the mass account, which adds up exactly
 #   ParaView file of the particles: this LIGGGHTS build has no VTK
 #   (design.md: built without VTK 6; dump custom/vtk left out), so the
 #   bridge writes it from the dump:
@@ -126,7 +130,7 @@ variable seed       index 32452843
 variable seed_psd   index 15485867
 
 # domain [m]
-variable xplat_lo   index 0.0         # platform start (supply ends here)
+variable xplat_lo   index 0.0         # platform start (the run-in ends here)
 variable xplat_hi   index 1.0e-3      # platform end = box end (x fixed)
 variable ylo        index 0.0
 variable yhi        index 0.5e-3      # periodic width: >= 15 d50 (checked)

@@ -63,7 +63,9 @@ cd "$work"
 
 # E 1e7 instead of the deck's 1e9: 10x fewer steps (dt ~ E^(-1/2)), so the
 # test stays below a minute; the checks are of the raking's mechanics, not
-# of the bed's figures (cases/powder-bed-raking measures those)
+# of the bed's figures (cases/powder-bed-raking measures those). The
+# deck's settling time (up to 10 ms): after the stroke some 40 particles
+# are left, cheap to settle; with 5 ms one of 43 was still at 47 mm/s.
 zplat=${4:-0.0} gap=60.0e-6 xplat_hi=0.4e-3 yhi=0.48e-3 runin=0.1e-3
 # The supply is poured 5..500 um above its floor at the blade's height, in
 # a box reaching 550 um above it.
@@ -72,7 +74,7 @@ if ! stdbuf -o0 "$PBF_LIGGGHTS" -in "$root/liggghts-inputs/in.rake" -log none \
     -var outdir out -var meshtool "$root/liggghts-inputs/meshes/make_meshes.py" -var E 1.0e7 \
     -var npart 1050 -var xsup 0.2e-3 -var xplat_hi "$xplat_hi" -var yhi "$yhi" -var runin "$runin" \
     -var zhi "$(above 0.55e-3)" -var zins_lo "$(above 5e-6)" -var zins_hi "$(above 0.5e-3)" \
-    -var tsettle_max 5.0e-3 -var zplat "$zplat" -var gap "$gap" ${floor_stl:+-var floor "$floor_stl"} \
+    -var zplat "$zplat" -var gap "$gap" ${floor_stl:+-var floor "$floor_stl"} \
     >rake.log 2>&1
 then
     tail -n 30 rake.log
