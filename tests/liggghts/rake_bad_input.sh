@@ -54,7 +54,8 @@ expect() {
 expect npart_zero       'ERROR: in.rake: npart = 0'                 -var npart 0
 expect d50_zero         'ERROR: in.rake: d50 = 0'                   -var d50 0
 expect gsd_below_one    'ERROR: in.rake: gsd = 0.5'                 -var gsd 0.5
-expect psd_too_large    'ERROR: in.rake: the PSD (d50 = 2e-4 m'     -var d50 2e-4
+# (wide enough for 15 of these d50, with a supply shorter than the largest)
+expect psd_too_large    'ERROR: in.rake: the PSD (d50 = 2e-4 m'     -var d50 2e-4 -var yhi 3.5e-3 -var xsup 0.3e-3
 expect supply_too_low   'ERROR: in.rake: the PSD .*zins_hi - zins_lo' -var zins_hi 0.05e-3
 expect floor_missing    "floor $work/missing.stl .*does not exist"  -var floor "$work/missing.stl"
 expect floor_empty      "floor $work/empty.stl .*the file is empty" -var floor "$work/empty.stl"
