@@ -69,7 +69,7 @@
 #     writes. All meshes are in ONE fix wall/gran (design.md). Where two
 #     meshes meet a particle touching both edges gets an edge contact from
 #     each: a small local stiffening, no leak.
-#   - past the end: xplat_hi..xhi = xplat_hi + 2 dmax, no floor; the
+#   - past the end: xplat_hi..xhi = xplat_hi + 4 dmax, no floor; the
 #     particles there are counted and deleted every half a largest
 #     diameter of blade travel.
 #   - blade: a bar of thickness tblade and height hblade (up to just below
@@ -218,6 +218,15 @@ variable E          index 1.0e9
 # k = (9 gamma E*^2 / (2 pi^2 R*))^(1/3) (5.2e6 J/m^3 at gamma 8e-3, E 1e9).
 variable normal     index jkr
 variable cohesion   index off
+# the contact model's settings: model jkr with Marshall's twisting
+# resistance (contact-models/README.md), as in.repose, where gamma is
+# calibrated. Without it a particle can spin about its contact normal for
+# good: seen here, one of the 43 left on the platform circling at 45 mm/s
+# 10 ms after the blade stopped. A setting is a keyword and its value; the
+# stock benchmark passes one that model hertz has, at its default:
+# -var contact_setting tangential_damping -var contact_value on.
+variable contact_setting index twisting
+variable contact_value   index on
 
 # particle size distribution: log-normal by mass, d50 = 31.9 um (spec),
 # geometric standard deviation gsd = 1.35 (typical gas-atomised 1.3-1.4,
@@ -335,10 +344,13 @@ variable xsup_lo  equal v_xsup_hi-${xsup}
 variable xblade0  equal v_xsup_lo-2.0e-6              # blade front, start
 variable xstop    equal ${xplat_hi}-2.0e-6            # blade front, stop
 variable xlo      equal v_xblade0-${tblade}-5.0e-6    # box start
-# past the platform end: a strip of two largest diameters where the
-# particles the blade pushes off are counted and deleted every rake
-# chunk (below), before they can leave the box
-variable xhi      equal ${xplat_hi}+2.0*v_dmax
+# past the platform end: a strip of four largest diameters where the
+# particles the blade pushes off are counted and deleted every rake chunk
+# (half a largest diameter of blade travel, below), before they can leave
+# the box: it holds particles up to 8 times the blade speed. Seen at E 1e7:
+# pieces of the cohesive heap breaking off the platform edge at up to
+# 0.55 m/s, which left a strip of two diameters within a chunk.
+variable xhi      equal ${xplat_hi}+4.0*v_dmax
 variable zblade   equal ${zplat}+${gap}
 variable hblade   equal ${zhi}-5.0e-6-v_zblade
 variable xraked   equal v_xstop-${tblade}             # blade back at stop
@@ -514,11 +526,11 @@ jump SELF pour
 label poured
 if "${pour_phase} == 1" then &
     "print 'POURED: without cohesion, t = $(time) s, $(c_movc) of $(atoms) particles faster than vtol, max speed $(c_vmaxc) m/s'" &
-    "pair_style gran model ${normal} tangential history cohesion ${cohesion} rolling_friction cdt" &
+    "pair_style gran model ${normal} tangential history cohesion ${cohesion} rolling_friction cdt ${contact_setting} ${contact_value}" &
     "pair_coeff * *" &
     "unfix walls" &
     "unfix gate" &
-    "fix walls all wall/gran model ${normal} tangential history cohesion ${cohesion} rolling_friction cdt mesh n_meshes 5 meshes supply step runin floor blade" &
+    "fix walls all wall/gran model ${normal} tangential history cohesion ${cohesion} rolling_friction cdt mesh n_meshes 5 meshes supply step runin floor blade ${contact_setting} ${contact_value}" &
     "variable tpour_end equal $(time+v_tsettle_max)" &
     "run ${nchunk}"
 next pour_phase
@@ -535,8 +547,8 @@ write_dump all custom ${outdir}/heap.dump id type x y z radius vx vy vz &
 # ----------------------------------------------------- 2: rake, 3: settle
 # In chunks of half a largest diameter of blade travel: after each the
 # particles past the platform end (x > xplat_hi), which the blade pushed
-# off, are counted and deleted, long before they could leave the box
-# (2 dmax further); a particle that leaves the box otherwise is "lost".
+# off, are counted and deleted, before they could leave the box (4 dmax
+# further, see xhi); a particle that leaves the box otherwise is "lost".
 # After the blade's stop the bed settles in the same chunks.
 variable nrake_chunk equal ceil(0.5*v_dmax/${vblade}/${dt})
 variable rake_end    equal $(step+v_nmove)
