@@ -136,7 +136,7 @@ variable ylo        index 0.0
 variable yhi        index 0.5e-3      # periodic width: >= 15 d50 (checked)
 variable zplat      index 0.0         # platform (and run-in floor) z
 variable zlo        index -0.05e-3    # box bottom: below the lowest floor point
-variable zhi        index 0.66e-3     # box top
+variable zhi        index 1.16e-3     # box top: twice the pour's height above the supply floor (the blade heaps the powder up its face)
 variable xsup       index 0.5e-3      # length of the powder supply (x)
 variable runin      index 0.2e-3      # blade travel over a flat floor before the platform
 
@@ -221,7 +221,7 @@ variable cohesion   index off
 # the contact model's settings: model jkr with Marshall's twisting
 # resistance (contact-models/README.md), as in.repose, where gamma is
 # calibrated. Without it a particle can spin about its contact normal for
-# good: seen here, one of the 43 left on the platform circling at 45 mm/s
+# good: seen here, one of the 43 left behind the blade still at 45 mm/s
 # 10 ms after the blade stopped. A setting is a keyword and its value; the
 # stock benchmark passes one that model hertz has, at its default:
 # -var contact_setting tangential_damping -var contact_value on.

@@ -101,9 +101,12 @@ class Layer:
             "seed": seed, "seed_psd": seed_psd,
             "xplat_lo": 0, "xplat_hi": number(g.length), "ylo": 0, "yhi": number(g.width),
             "zplat": number(zplat), "zlo": number(g.bottom),
-            # the supply is poured onto its floor at the blade's height
+            # The supply is poured onto its floor at the blade's height. The
+            # box reaches twice the pour's height above it: the blade heaps
+            # the powder up its face (seen at E 1e9: particles leaving a box
+            # 50 um above the pour's top).
             "zins_lo": number(zblade + 5e-6), "zins_hi": number(zblade + supply["height"]),
-            "zhi": number(zblade + supply["height"] + 5e-5),
+            "zhi": number(zblade + 2 * supply["height"]),
             "xsup": supply["length"], "npart": supply["particles"],
             "dosing": supply["dosingFactor"], "packing": supply["layerPacking"],
             "vblade": raking["bladeSpeed"], "gap": raking["gap"], "dtfrac": raking["timeStepFraction"],
