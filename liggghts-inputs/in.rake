@@ -94,9 +94,17 @@
 # cases/powder-bed-raking/README.md). The present defaults are not
 # measured (about 1.7x the particles, a 10 % longer stroke). In the quick
 # study's setting (E 1e7, platform 0.4 x 0.48 mm, run-in 0.1 mm, 1050
-# particles, one core): 19.6 s CPU against 6.3 s for its setting before
-# (0.4 x 0.3 mm, 300 particles); of the 1050, 1018 pushed past the end, 24
-# on the platform, 8 on the run-in, none on the supply, none lost.
+# particles, one core): 21.0 s CPU against 6.3 s for its setting before
+# (0.4 x 0.3 mm, 300 particles); of the 1050, 1005 pushed past the end, 24
+# on the platform, 21 on the run-in, none on the supply, none lost. The
+# same at E 1e9 (178 s CPU; the box then 50 um above the pour): 1020 past
+# the end, 21 on the platform, 7 on the run-in, 2 lost over the box top
+# (hence the box now twice the pour's height). The cohesive heap slides
+# over the platform as a block and leaves few particles behind: the bed
+# is the open question of gamma (issue 14, items 1-3), not of the supply.
+# The heap as raked (heap.dump, surface-bridge bed-metrics): packing
+# fraction 0.59-0.62 inside it (four realisations), 0.55 in its bottom
+# 60 um against its floor.
 # Scaling: the cost is ~ (particles) x (steps); steps ~ (xsup + runin +
 # platform length) / vblade / dt + pour + settle. The dosing check says
 # how many particles a platform needs; xsup / zins_hi must hold them.
