@@ -573,7 +573,7 @@ group past variable ispast
 variable npast equal $(v_npast+count(past))
 delete_atoms group past compress no
 if "${blade_moving} == 1 && $(step) >= ${rake_end}" then &
-    "unfix moveblade" "variable blade_moving equal 0" "variable traked equal $(time)" &
+    "unfix moveblade" "variable blade_moving equal 0" &
     "variable tsettle_end equal $(time+v_tsettle_max)" &
     "print 'RAKED: blade stopped at t = $(time) s, particles = $(atoms), pushed past the end so far ${npast}'"
 if "${blade_moving} == 0 && ${vmax} < ${vtol}" then "jump SELF settled"
