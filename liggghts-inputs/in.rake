@@ -2,13 +2,33 @@
 # ../shared/spec/process-study.md; issue 3, items 4 and 6)
 #
 # A powder supply is poured, without cohesion, onto a supply floor at the
-# blade's height between the blade and a gate, and packs densely; then the
-# cohesion is switched on and the gate removed (issue 14, item 4). A blade
-# (STL mesh, fix move/mesh linear) moves along +x at vblade = 150 mm/s
-# with its bottom edge gap = 60 um above the platform, takes the whole
-# supply down a step onto a flat run-in floor and over the platform; the
-# surplus is pushed past the end of the platform (x > xplat_hi: counted and
-# deleted); the bed settles and is written, with a mass account.
+# blade's height and over the run-in floor below it, between the blade and
+# a gate at the platform's start, and packs densely; then the cohesion is
+# switched on and the gate removed (issue 14, item 4). A blade (STL mesh,
+# fix move/mesh linear) moves along +x at vblade = 150 mm/s with its
+# bottom edge gap = 60 um above the platform, takes the whole supply off
+# its floor, over the run-in and over the platform; the surplus is pushed
+# past the end of the platform (x > xplat_hi: counted and deleted); the
+# bed settles and is written, with a mass account.
+# Why the heap covers the run-in from the start: a heap that starts on the
+# supply floor, all of it above the blade's bottom edge, is carried by the
+# blade over the run-in and the platform and never comes down into the
+# gap. At this scale the cohesion holds the heap together as one solid
+# body and its adhesion to the blade's face holds its weight (measured, the
+# quick study's layer 1, E 1e7, with the supply behind a gate at the step
+# and fix mesh/surface/stress: once the heap is off the supply floor the
+# blade takes a downward pull of 6.5-7.7e-7 N from it, its weight being
+# 5.3e-7 N, the run-in floor takes < 4e-9 N and the platform 0; every
+# particle in front of the blade moves at 0.150 m/s, the floor's too; 45
+# of 1050 particles left, 1 in the raked region). So, too, with the floor's
+# friction 1.0 and rolling friction 0.5, the blade at 50 mm/s, twisting
+# off, a cohesive pour, or the blade starting 30 um behind the heap (0-8
+# particles in the raked region). A machine's heap, millimetres high,
+# rests on the deck it is pushed over; here the heap rests on the run-in
+# floor from the start, and the blade shears it at its bottom edge: mean
+# x speed 0.02-0.12 m/s of the particles within 20 um of the floor, 0.15
+# above 60 um; 163 of 1050 left, 73 in the raked region, coverage 0.239 (in
+# the quick study's window) against 0.040.
 # Contact: Hertz-Mindlin with JKR adhesion, the project's model jkr
 # (contact-models/README.md), particle-particle and particle-wall, with
 # rolling resistance cdt.
@@ -50,20 +70,21 @@
 # Geometry (x raking direction, y across, periodic; z up; design.md):
 #
 #   z ^    blade (moves +x)
-#     |   |###|             | gate (while pouring)
-#     |   |###| ::::::::::: |
-#     |   |###| ::supply::: |
-#     |   +---+-------------+ supply floor at zblade = zplat + gap
-#     |                     | step
+#     |   |###|                       | gate (while pouring)
+#     |   |###| ::::::::::::::::::::: |
+#     |   |###| ::supply::::::::::::: |
+#     |   +---+-------------+:::::::::|  supply floor at zblade = zplat + gap
+#     |                     |:::::::::|  step
 #     +---------------------+---------+----------------------+.......> x
 #   xlo  xblade0      xsup_lo    xsup_hi  xplat_lo (0)    xplat_hi    xhi
 #                                 run-in floor    platform floor  past the
 #                                 (flat, zplat)   (${floor})      end
 #
 #   - supply floor: flat mesh at zblade from xlo to xsup_hi = xplat_lo -
-#     runin, with the step (a vertical wall) down to zplat at xsup_hi, and
-#     the gate above it while the supply is poured; run-in floor: flat at
-#     zplat from xsup_hi to xplat_lo; all generated. Platform floor: -var
+#     runin, with the step (a vertical wall) down to zplat at xsup_hi;
+#     run-in floor: flat at zplat from xsup_hi to xplat_lo; the gate at
+#     xplat_lo from zplat up while the supply is poured; all generated.
+#     Platform floor: -var
 #     floor FILE.stl (any STL surface over xplat_lo..xplat_hi x ylo..yhi),
 #     default ${outdir}/floor_flat.stl, flat at zplat, which the deck
 #     writes. All meshes are in ONE fix wall/gran (design.md). Where two
@@ -155,11 +176,12 @@ variable tblade     index 0.1e-3      # [m] thickness (x)
 # blade top: 5 um below the box top (hblade computed below)
 
 # pouring the supply: npart particles placed at random without overlap in
-# the block xsup_lo..xsup_hi x ylo..yhi x zins_lo..zins_hi (above the
-# supply floor at the blade's height), with initial vertical velocity vz0
-# (downwards, to shorten the fall: from 0.55 mm at -0.1 m/s the fall takes
-# ~4 ms instead of 10 ms), into the box of blade, supply floor and gate,
-# without cohesion (see "1: pour the supply").
+# the block xsup_lo..xplat_lo x ylo..yhi x zins_lo..zins_hi (above the
+# supply floor at the blade's height and over the run-in), with initial
+# vertical velocity vz0 (downwards, to shorten the fall: from 0.55 mm at
+# -0.1 m/s the fall takes ~4 ms instead of 10 ms), into the box of blade,
+# supply floor, run-in floor and gate, without cohesion (see "1: pour the
+# supply").
 variable npart      index 2610        # dosing 1.5 needs 2607 (below)
 variable zins_lo    index 0.065e-3
 variable zins_hi    index 0.61e-3
@@ -401,7 +423,7 @@ if "${zins_lo} <= ${zblade}" then &
 # floor at zplat; the gate closes the supply while it is poured.
 shell python3 ${meshtool} floor ${outdir}/supply.stl ${xlo} ${xsup_hi} ${ylo} ${yhi} ${zblade}
 shell python3 ${meshtool} wall ${outdir}/step.stl ${xsup_hi} ${ylo} ${yhi} ${zplat} ${zblade}
-shell python3 ${meshtool} wall ${outdir}/gate.stl ${xsup_hi} ${ylo} ${yhi} ${zblade} $(v_zblade+v_hblade)
+shell python3 ${meshtool} wall ${outdir}/gate.stl ${xplat_lo} ${ylo} ${yhi} ${zplat} $(v_zblade+v_hblade)
 shell python3 ${meshtool} floor ${outdir}/runin.stl ${xsup_hi} ${xplat_lo} ${ylo} ${yhi} ${zplat}
 shell python3 ${meshtool} blade ${outdir}/blade.stl ${xblade0} ${tblade} ${ylo} ${yhi} ${zblade} ${hblade}
 shell python3 ${meshtool} floor ${outdir}/floor_flat.stl ${xplat_lo} ${xplat_hi} ${ylo} ${yhi} ${zplat}
@@ -464,7 +486,7 @@ fix pdd all particledistribution/discrete/massbased ${seed_psd} 7 &
     pts1 0.03040 pts2 0.09990 pts3 0.22353 pts4 0.29234 &
     pts5 0.22353 pts6 0.09990 pts7 0.03040
 
-region insreg block ${xsup_lo} ${xsup_hi} ${ylo} ${yhi} ${zins_lo} ${zins_hi} units box volume_limit ${vlim_r}
+region insreg block ${xsup_lo} ${xplat_lo} ${ylo} ${yhi} ${zins_lo} ${zins_hi} units box volume_limit ${vlim_r}
 
 # general keywords first, then the pack keywords (design.md)
 fix ins all insert/pack seed ${seed} distributiontemplate pdd verbose no &
@@ -499,16 +521,20 @@ thermo ${thermo_every}
 
 # ------------------------------------------------------- 1: pour the supply
 # Without cohesion (Hertz-Mindlin, the pair style above) into the box of
-# blade, supply floor and gate, so that the powder packs densely (a
-# cohesive powder poured stays where it lands, a loose cake); once at rest
-# the cohesion is switched on and the gate removed.
+# blade, supply floor, run-in floor and gate, so that the powder packs
+# densely (a cohesive powder poured stays where it lands, a loose cake) and
+# fills the run-in up to the supply floor (the header says why); once at
+# rest the cohesion is switched on and the gate removed. Switching gives
+# the heap no push (measured, quick study, layer 1: kinetic energy 6.3e-14
+# J at the switch, 1.8e-14 J 0.5 ms after; faster than vtol 108, then 11
+# of 1050 particles; 7 when the blade starts).
 # insertion happens in the first step
 run 1
 variable natoms equal atoms
 variable ninserted equal ${natoms}
 print "in.rake: inserted ${ninserted} of npart = ${npart} particles"
 if "${ninserted} < ${nrequired}" then &
-    "print 'ERROR: in.rake: only ${ninserted} of npart = ${npart} particles fit the supply block (x ${xsup_lo}..${xsup_hi}, z ${zins_lo}..${zins_hi} m), fewer than the ${nrequired} the dosing needs: raise zins_hi or xsup'" &
+    "print 'ERROR: in.rake: only ${ninserted} of npart = ${npart} particles fit the supply block (x ${xsup_lo}..${xplat_lo}, z ${zins_lo}..${zins_hi} m), fewer than the ${nrequired} the dosing needs: raise zins_hi or xsup'" &
     "quit 1"
 
 # Twice: without cohesion until at rest (at least tpour_min, at most
