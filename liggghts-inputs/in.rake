@@ -28,7 +28,9 @@
 # floor from the start, and the blade shears it at its bottom edge: mean
 # x speed 0.02-0.12 m/s of the particles within 20 um of the floor, 0.15
 # above 60 um; 163 of 1050 left, 73 in the raked region, coverage 0.239 (in
-# the quick study's window) against 0.040.
+# the quick study's window) against 0.040. What it leaves is the powder that
+# lay below the blade's edge: on a longer platform that is spent and the
+# rest of the heap rides on the blade again (the default study, below).
 # Contact: Hertz-Mindlin with JKR adhesion, the project's model jkr
 # (contact-models/README.md), particle-particle and particle-wall, with
 # rolling resistance cdt.
@@ -113,19 +115,26 @@
 # 650 s wall on a shared core (340 s CPU), ~2-4e6 particle-steps/s; 1299
 # pushed off the end, 84 in the raked region (coverage 0.16:
 # cases/powder-bed-raking/README.md). The present defaults are not
-# measured (about 1.7x the particles, a 10 % longer stroke). In the quick
-# study's setting (E 1e7, platform 0.4 x 0.48 mm, run-in 0.1 mm, 1050
-# particles, one core): 21.0 s CPU against 6.3 s for its setting before
-# (0.4 x 0.3 mm, 300 particles); of the 1050, 1005 pushed past the end, 24
-# on the platform, 21 on the run-in, none on the supply, none lost. The
-# same at E 1e9 (178 s CPU; the box then 50 um above the pour): 1020 past
-# the end, 21 on the platform, 7 on the run-in, 2 lost over the box top
-# (hence the box now twice the pour's height). The cohesive heap slides
-# over the platform as a block and leaves few particles behind: the bed
-# is the open question of gamma (issue 14, items 1-3), not of the supply.
+# measured. Measured with the supply poured over the run-in (one core,
+# gamma 8e-3):
+#   - the quick study's layer 1 (E 1e7, platform 0.4 x 0.48 mm, run-in 0.1
+#     mm, 1050 particles): 24.9 s CPU; MASS: 102 on the platform, 61 on the
+#     run-in, none on the supply, 887 past the end, none lost; 73 in the
+#     raked region, coverage 0.239 (with the supply behind a gate at the
+#     step: 21.0 s CPU, 24, 21, 0, 1005, 0; 1 in the raked region, 0.040);
+#   - the default study's layer 1 (E 1e9, platform 0.9 x 0.5 mm, run-in 0.2
+#     mm, supply 0.5 mm, 2400 particles): 599 s CPU; MASS: 76 on the
+#     platform, 127 on the run-in, none on the supply, 2196 past the end, 1
+#     lost; 62 in the raked region (8 with the gate at the step, 2 ranks),
+#     coverage 0.081. Its bed thins along x: per 100 um of platform 21,
+#     12, 10, 5, 6, 5, 0, 3 particles (and 14 under the blade at its stop).
+#     The heap leaves what lay below the blade's edge (the run-in's fill)
+#     over the run-in and the first 0.3 mm; the rest of it, poured onto the
+#     supply floor above the edge, rides on the blade as before.
 # The heap as raked (heap.dump, surface-bridge bed-metrics): packing
-# fraction 0.59-0.62 inside it (four realisations), 0.55 in its bottom
-# 60 um against its floor.
+# fraction 0.59-0.62 inside it (four realisations with the gate at the
+# step), 0.62 over the supply floor with the run-in filled (the quick
+# study's seeds), 0.57 in its bottom 60 um there.
 # Scaling: the cost is ~ (particles) x (steps); steps ~ (xsup + runin +
 # platform length) / vblade / dt + pour + settle. The dosing check says
 # how many particles a platform needs; xsup / zins_hi must hold them.

@@ -22,7 +22,13 @@
 #   1. the mass account closes exactly: the deck's MASS line, inserted =
 #      on the platform + on the run-in + left on the supply + pushed past
 #      the end + lost, with the first three counted again here from the
-#      dump's positions; none lost (a leak through a floor would show);
+#      dump's positions; none lost through a floor: at most 2 (0.2 %)
+#      lost, and only if a particle reached the box top (the thermo lines'
+#      max(z + r) within 0.1 mm of it: 0.4 ms between them at 0.25 m/s),
+#      i.e. thrown out over it (seen: one of 1050, a 20 um particle
+#      launched at 0.25 m/s from under the blade's back edge, which flew up
+#      through the box top 1 mm above the blade; a leak through a floor
+#      would lose particles without any reaching the top);
 #      none left on the supply (its floor is at the blade's height), none
 #      lost before the blade moves; the dump holds what the deck counts,
 #      every particle at x <= xplat_hi;
@@ -45,15 +51,19 @@
 #      at its stop) no particle top above the blade bottom edge + one
 #      largest diameter: z + r <= zplat + gap + dmax + 1 um (a particle can
 #      only have come to rest on top of one that passed under the blade),
-#      and the region is not empty. The run-in is in it: at this test's
-#      E 1e7 the dense, cohesive supply leaves few particles behind the
-#      blade, and the platform's part of the region can be empty (seen: 0
-#      and 6 particles in two realisations; info line);
+#      and the region is not empty. The run-in is in it;
+#   4a. a bed: the platform's part of the raked region holds at least 20
+#      particles. The cohesive heap is one solid body at this scale; one
+#      that starts above the blade's bottom edge is carried by the blade and
+#      left 0-8 particles there in six runs of the quick study's setting
+#      (in.rake's header), the heap resting on the run-in 73 (the quick
+#      study's seeds), 25 here (the deck's seeds), 48 on the sampled floor
+#      of liggghts.rake_on_sampled_floor;
 #   5. ParaView: `surface-bridge particles-vtp` converts the dump, and
 #      ParaView's reader sees every particle with its id, type, position,
 #      radius and velocity exactly as in the dump
 #      (paraview_reads_particles.py).
-# Runs in ~20 s of CPU on one core (the quick study's dem stage: 19.6 s).
+# Runs in ~25 s of CPU on one core (the quick study's dem stage: 24.9 s).
 set -euo pipefail
 root="$(cd "${1:-$(dirname "$0")/../..}" && pwd)"
 bridge="$2"
@@ -86,11 +96,12 @@ then
 fi
 grep -E '^(in.rake|POURED|RAKED|MASS|WARNING)' rake.log || true
 
-python3 - out/particles.dump rake.log "$zplat" "$gap" "$xplat_hi" "$runin" "$yhi" "$bridge" "$floor_stl" <<'PY'
+python3 - out/particles.dump rake.log "$zplat" "$gap" "$xplat_hi" "$runin" "$yhi" "$bridge" "$floor_stl" "$(above 1.0e-3)" <<'PY'
 import csv, os, re, subprocess, sys
 dump, log = sys.argv[1], sys.argv[2]
 zplat, gap, xplat_hi, runin, yhi = map(float, sys.argv[3:8])
 bridge, floor_stl = sys.argv[8], sys.argv[9]
+zhi = float(sys.argv[10])
 text = open(log).read()
 def grab(pattern):
     m = re.search(pattern, text)
@@ -154,7 +165,17 @@ check(account["inserted"] == ninserted and parts == ninserted,
       % (ninserted, account["platform"], account["runin"], account["supply"], account["past"], account["lost"]))
 check(len(rows) == nfinal == ninserted - account["past"] - account["lost"],
       "dump holds %d particles = inserted - past the end - lost" % len(rows))
-check(account["lost"] == 0, "none lost (%d)" % account["lost"])
+ztop_run, header = 0.0, None   # the highest max(z + r) of the deck's thermo lines
+for line in text.splitlines():
+    words = line.split()
+    if words[:1] == ["Step"]:
+        header = words
+    elif header and "ztopc" in header and len(words) == len(header) and words[0].isdigit():
+        ztop_run = max(ztop_run, float(words[header.index("ztopc")]))
+thrown = ztop_run >= zhi - 1.0e-4
+check(account["lost"] == 0 or (account["lost"] <= 2 and thrown),
+      "none lost through a floor: %d lost, a particle %s the box top (max z + r %.4g m, box top %.4g m)"
+      % (account["lost"], "reached" if thrown else "never reached", ztop_run, zhi))
 check(account["supply"] == 0, "none left on the supply (%d)" % account["supply"])
 check(account["past"] > 0, "the surplus pushed past the platform end (%d)" % account["past"])
 xmax = max(r["x"] for r in rows)
@@ -191,8 +212,8 @@ clearance = min(r["z"] - r["radius"] - floor_under(r["x"], r["y"]) for r in rows
 check(clearance >= -1e-6, "min(z - r - floor height under the particle) = %.3g m >= -1 um%s"
       % (clearance, " (floor %s, %d triangles)" % (floor_stl, len(triangles)) if floor_stl else ""))
 
-print("info raked region of the platform x %.4g..%.4g m: %d particles"
-      % (xlo_r, xhi_r, sum(xlo_r <= r["x"] <= xhi_r for r in rows)))
+nbed = sum(xlo_r <= r["x"] <= xhi_r for r in rows)
+check(nbed >= 20, "a bed: the raked region of the platform x %.4g..%.4g m holds %d particles (>= 20)" % (xlo_r, xhi_r, nbed))
 raked = [r for r in rows if -runin <= r["x"] <= xhi_r]
 check(len(raked) > 0, "run-in and raked region x %.4g..%.4g m hold %d particles" % (-runin, xhi_r, len(raked)))
 if raked:
