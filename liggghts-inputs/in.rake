@@ -16,12 +16,14 @@
 # gap. At this scale the cohesion holds the heap together as one solid
 # body and its adhesion to the blade's face holds its weight (measured, the
 # quick study's layer 1, E 1e7, with the supply behind a gate at the step
-# and fix mesh/surface/stress: once the heap is off the supply floor the
-# blade takes a downward pull of 6.5-7.7e-7 N from it, its weight being
-# 5.3e-7 N, the run-in floor takes < 4e-9 N and the platform 0; every
-# particle in front of the blade moves at 0.150 m/s, the floor's too; 45
-# of 1050 particles left, 1 in the raked region). So, too, with the floor's
-# friction 1.0 and rolling friction 0.5, the blade at 50 mm/s, twisting
+# and fix mesh/surface/stress: from 0.4 ms after the heap left the supply
+# floor until it reached the platform's end the blade took a downward
+# pull of 5.8-7.9e-7 N from it, its weight being 5.3e-7 N, the run-in
+# floor < 7e-9 N and the platform 0; every
+# particle in front of the blade, next to the floor too, moves at 0.150
+# m/s; 45 of 1050 particles left, 1 in the raked region). So, too, with
+# the walls' (floors' and blade's) friction 1.0 and rolling friction 0.5
+# against the particles, the blade at 50 mm/s, twisting
 # off, a cohesive pour, or the blade starting 30 um behind the heap (0-8
 # particles in the raked region). A machine's heap, millimetres high,
 # rests on the deck it is pushed over; here the heap rests on the run-in
