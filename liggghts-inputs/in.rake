@@ -124,6 +124,8 @@
 #     run-in, none on the supply, 887 past the end, none lost; 73 in the
 #     raked region, coverage 0.239 (with the supply behind a gate at the
 #     step: 21.0 s CPU, 24, 21, 0, 1005, 0; 1 in the raked region, 0.040);
+#     on 2 ranks (study.quick's dem stage, another realisation): 118, 59,
+#     0, 873, 0; 66 in the raked region, coverage 0.261;
 #   - the default study's layer 1 (E 1e9, platform 0.9 x 0.5 mm, run-in 0.2
 #     mm, supply 0.5 mm, 2400 particles): 599 s CPU; MASS: 76 on the
 #     platform, 127 on the run-in, none on the supply, 2196 past the end, 1
