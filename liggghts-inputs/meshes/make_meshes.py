@@ -16,6 +16,12 @@
         make LIGGGHTS see duplicate elements (design.md); the bar is
         continued by its periodic image instead.
 
+    make_meshes.py wall OUT.stl X YLO YHI ZLO ZHI [CELL]
+        a vertical wall: the rectangle YLO..YHI x ZLO..ZHI in the plane
+        x = X, normal -x, without end caps (y periodic, as the blade);
+        in.rake's gate in front of the supply while it is poured, and the
+        step from the supply floor down to the run-in floor.
+
     make_meshes.py check-floor FLOOR.stl VERDICT.in XLO XHI YLO YHI ZMIN ZMAX
         checks that FLOOR.stl (ASCII or binary STL) is a surface over the
         platform XLO..XHI x YLO..YHI strictly between ZMIN and ZMAX: it
@@ -88,13 +94,19 @@ def write_stl(path, name, tris):
         f.write("endsolid %s\n" % name)
 
 
+def rectangle(out, name, corners, sides, cell):
+    """A planar rectangle (corners counter-clockwise seen from its normal,
+    sides the lengths of its first two edges) in cells of about `cell`."""
+    tris = quad(*corners, ncell(sides[0], cell), ncell(sides[1], cell))
+    write_stl(out, name, tris)
+    return tris
+
+
 def floor(out, xlo, xhi, ylo, yhi, z, cell=50e-6):
     if not (xhi > xlo and yhi > ylo):
         sys.exit("make_meshes.py floor: need XHI > XLO and YHI > YLO")
-    tris = quad((xlo, ylo, z), (xhi, ylo, z), (xhi, yhi, z), (xlo, yhi, z),
-                ncell(xhi - xlo, cell), ncell(yhi - ylo, cell))
-    write_stl(out, "floor", tris)
-    return tris
+    return rectangle(out, "floor", ((xlo, ylo, z), (xhi, ylo, z), (xhi, yhi, z), (xlo, yhi, z)),
+                     (xhi - xlo, yhi - ylo), cell)
 
 
 def blade(out, xf, thick, ylo, yhi, zb, height, cell=50e-6):
@@ -115,6 +127,13 @@ def blade(out, xf, thick, ylo, yhi, zb, height, cell=50e-6):
     tris += quad((xb, ylo, zt), (xf, ylo, zt), (xf, yhi, zt), (xb, yhi, zt), nx, ny)
     write_stl(out, "blade", tris)
     return tris
+
+
+def wall(out, x, ylo, yhi, zlo, zhi, cell=50e-6):
+    if not (yhi > ylo and zhi > zlo):
+        sys.exit("make_meshes.py wall: need YHI > YLO and ZHI > ZLO")
+    return rectangle(out, "wall", ((x, ylo, zlo), (x, ylo, zhi), (x, yhi, zhi), (x, yhi, zlo)),
+                     (zhi - zlo, yhi - ylo), cell)
 
 
 class NotASurface(Exception):
@@ -202,7 +221,7 @@ def write_floor_verdict(argv):
 
 
 def main(argv):
-    if len(argv) < 2 or argv[1] not in ("floor", "blade", "check-floor"):
+    if len(argv) < 2 or argv[1] not in ("floor", "blade", "wall", "check-floor"):
         sys.exit(__doc__)
     if argv[1] == "check-floor":
         write_floor_verdict(argv)
@@ -212,6 +231,10 @@ def main(argv):
         if len(nums) not in (5, 6):
             sys.exit(__doc__)
         tris = floor(out, *nums)
+    elif kind == "wall":
+        if len(nums) not in (5, 6):
+            sys.exit(__doc__)
+        tris = wall(out, *nums)
     else:
         if len(nums) not in (6, 7):
             sys.exit(__doc__)
