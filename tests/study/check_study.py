@@ -25,10 +25,17 @@
    this layer's powder: the function object's last change in m^3 over the
    particle volume the bridge reported (1e-6: the CSV's 10 digits), so it
    read constant/voxeliseSummary as results/ reads it.
+8. Every layer was raked bedReplicates times on the same floor with
+   seeds of its own (the -var seed of each log.dem*, all different in the
+   study), each rake's mass account closes, and the bed metrics' mean and
+   sample standard deviation in layers.csv are those of the replicates'
+   bed-metrics.csv (1e-12: the same numbers, re-averaged here).
 """
 import csv
 import glob
 import os
+import re
+import statistics
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow"))
@@ -74,11 +81,46 @@ def window_volume(particles, length, floor, top):
     return total
 
 
+def check_replicates(layer, row, check, failures):
+    """Check 8 for one layer; returns the seeds of its rakes."""
+    n = int(row["bedReplicates"])
+    names = [""] + ["replicate-%d" % (r + 1) for r in range(1, n)]
+    seeds, beds = [], []
+    for name in names:
+        log = open(os.path.join(layer, "log.dem" + ("-" + name if name else "")), errors="replace").readline()
+        seeds.append(int(re.search(r"-var seed (\d+)", log).group(1)))
+        if os.path.abspath(os.path.join(layer, "floor.stl")) not in log:
+            failures.append("%s %s floor" % (layer, name or "dem"))
+        with open(os.path.join(layer, "dem", name, "log.liggghts")) as file:
+            words = [line.split() for line in file if line.startswith("MASS: ")][0]
+        account = {key: int(value) for key, value in zip(words[1::2], words[2::2])}
+        parts = sum(account[key] for key in ("platform", "runin", "supply", "past", "lost"))
+        print("%s %s: seed %d, mass account %s, parts %d" % (os.path.basename(layer), name or "(melted bed)",
+                                                              seeds[-1], " ".join(words[1:]), parts))
+        if parts != account["inserted"]:
+            failures.append("%s %s mass account" % (layer, name or "dem"))
+        with open(os.path.join(layer, "bed", name, "bed-metrics.csv")) as file:
+            beds.append(next(csv.DictReader(file)))
+    for metric, column in (("coverage", "coverage"), ("packingFraction", "packingFraction"),
+                           ("meanBedHeight_m", "meanBedHeight")):
+        values = [float(bed[metric]) for bed in beds]
+        unit = "_m" if metric.endswith("_m") else ""
+        check("%s: mean %s over %d rakes" % (os.path.basename(layer), metric, n),
+              float(row[column + "_mean" + unit]), statistics.mean(values), 1e-12)
+        if n > 1:
+            print("%s: %s of the %d rakes: %s, std %.4g (layers.csv %s)" % (
+                os.path.basename(layer), metric, n, " ".join("%.4g" % v for v in values),
+                statistics.stdev(values), row[column + "_std" + unit]))
+            check("%s: std %s over %d rakes" % (os.path.basename(layer), metric, n),
+                  float(row[column + "_std" + unit]), statistics.stdev(values), 1e-12)
+    return seeds
+
+
 def main(study, layers):
     failures = []
 
     def check(what, value, reference, tolerance):
-        error = value / reference - 1
+        error = value / reference - 1 if reference else value
         ok = abs(error) <= tolerance
         print("%-62s %.6e vs %.6e  %+.2e (tolerance %.0e)  %s"
               % (what, value, reference, error, tolerance, "ok" if ok else "FAILED"))
@@ -91,6 +133,7 @@ def main(study, layers):
         print("results/layers.csv has %d rows, expected %d layers" % (len(rows), layers))
         return 1
     previous = None
+    seeds = []
     for row in rows:
         k = int(row["layer"])
         layer = os.path.join(study, "layer-%02d" % k)
@@ -130,7 +173,11 @@ def main(study, layers):
               % (k, created, 100 * float(row["detachedMetalCreatedFraction"])))
         check("layer %d: detached metal created / powder volume" % k,
               float(row["detachedMetalCreatedFraction"]) * particles, created, 1e-6)
+        seeds += check_replicates(layer, row, check, failures)
         previous = row
+    if len(set(seeds)) != len(seeds):
+        print("the rakes of the study share seeds: %s" % seeds)
+        failures.append("seeds")
     if failures:
         print("FAILED: " + ", ".join(failures))
         return 1

@@ -1,18 +1,24 @@
 #!/usr/bin/python3
 """Compares the results/layers.csv and tracks.csv of two runs of a study.
 
-Usage: compare_results.py RESULTS_A RESULTS_B [RELATIVE_TOLERANCE]
+Usage: compare_results.py RESULTS_A RESULTS_B [RELATIVE_TOLERANCE] [--layers K,...]
 
 The files must have the same columns and rows; numbers may differ by the
-relative tolerance (default 1e-2), anything else must be equal. Why not
-byte for byte: a melt resumed from a written time restarts the solver from
-the fields on disk, and its first step differs from the uninterrupted
-one's in the last digits (~1e-11 relative in the temperature equation's
-residual, seen); the melt's flow amplifies any such round-off (a restart
-of the quick study at 0.5 ms changed its second track's mean R by 1.3e-4,
-layer 2's figures by up to 2.4e-4 and layer 2's mean surface height, 1.8
-um, by 1.7e-3), as it does a change of the number of ranks
-(tests/openfoam/decomposed_melt.sh, whose 1 % this tolerance is).
+relative tolerance (default 1e-2), anything else must be equal. With
+--layers only the rows of those layers are compared (both files must still
+have the same rows). Why not byte for byte: a melt resumed from a written
+time restarts the solver from the fields on disk, and its first step
+differs from the uninterrupted one's in the last digits (the temperature
+equation's initial residual by 2e-8 relative, the fields' extremes by
+1e-8, in study.quick's layer 1 resumed at 0.5 ms); the melt's flow
+amplifies any such difference, as it does a change of the number of ranks
+(tests/openfoam/decomposed_melt.sh, whose 1 % this tolerance is). In
+study.quick the resumed layer's own figures stay within 1e-6 of the
+uninterrupted run's; the layer after it, raked and melted on a surface
+that differs by that much, is another realisation of a chaotic melt: with
+the laser power changed by 1e-6 (60.00006 W for 60 W) its detached-metal
+fraction went from 0.239 to -0.069, its Sz by 5.7 % and a track's width
+by a cell, so study.quick compares the resumed layer only.
 Prints the largest difference of each file; exits 1 on any mismatch.
 """
 import csv
@@ -20,7 +26,7 @@ import os
 import sys
 
 
-def compare(a, b, tolerance):
+def compare(a, b, tolerance, layers=None):
     with open(a) as fa, open(b) as fb:
         rows_a, rows_b = list(csv.reader(fa)), list(csv.reader(fb))
     problems, largest = [], (0.0, "")
@@ -28,6 +34,8 @@ def compare(a, b, tolerance):
         return ["%s and %s: different columns or numbers of rows" % (a, b)], largest
     header = rows_a[0]
     for r, (row_a, row_b) in enumerate(zip(rows_a[1:], rows_b[1:]), start=2):
+        if layers is not None and row_a[header.index("layer")] not in layers:
+            continue
         for column, x, y in zip(header, row_a, row_b):
             try:
                 u, v = float(x), float(y)
@@ -44,15 +52,26 @@ def compare(a, b, tolerance):
 
 
 def main(argv):
-    if len(argv) not in (3, 4):
+    arguments = argv[1:]
+    layers = None
+    if "--layers" in arguments:
+        i = arguments.index("--layers")
+        if i + 1 >= len(arguments):
+            print(__doc__)
+            return 2
+        layers = set(arguments[i + 1].split(","))
+        del arguments[i:i + 2]
+    if len(arguments) not in (2, 3):
         print(__doc__)
         return 2
-    tolerance = float(argv[3]) if len(argv) == 4 else 1e-2
+    tolerance = float(arguments[2]) if len(arguments) == 3 else 1e-2
     status = 0
     for name in ("layers.csv", "tracks.csv"):
-        problems, (difference, where) = compare(os.path.join(argv[1], name), os.path.join(argv[2], name), tolerance)
-        print("%-4s %s: largest relative difference %.2e%s" % ("FAIL" if problems else "ok", name, difference,
-                                                              " (%s)" % where if where else ""))
+        problems, (difference, where) = compare(os.path.join(arguments[0], name), os.path.join(arguments[1], name),
+                                                tolerance, layers)
+        print("%-4s %s%s: largest relative difference %.2e%s" % (
+            "FAIL" if problems else "ok", name, " (layers %s)" % ",".join(sorted(layers)) if layers else "",
+            difference, " (%s)" % where if where else ""))
         for problem in problems:
             print("     " + problem)
         status |= bool(problems)

@@ -20,7 +20,9 @@
 #    job does) and waits until all are gone. A kill resumed correctly when
 #    the next Allrun starts at the stage that was unfinished (none finished
 #    is redone or changed) and the study's final results agree with the
-#    reference (compare_results.py, 1 %).
+#    reference (compare_results.py, 1 %) up to the first layer whose melt
+#    a kill interrupted (the layers after it are other realisations of a
+#    chaotic melt: compare_results.py says how much they differ).
 # 3. Prints where each kill landed and "N of K resumed correctly"; exit 0
 #    only if all did. The work directory is removed then, kept otherwise.
 # (No `set -e`: a grep that finds nothing yet must not end the soak while
@@ -126,6 +128,7 @@ leader=""
 trap '[ -z "$leader" ] || kill -KILL $(process_tree "$leader") 2>/dev/null' EXIT
 verdicts=()
 run=0
+compared_layers=1,2     # up to the first layer whose melt was interrupted
 for i in $(seq "$kills"); do
     read -r layer stage delay <<<"${plan[i-1]}"
     signal=$([ $((i % 2)) -eq 1 ] && echo TERM || echo KILL)
@@ -169,6 +172,9 @@ for i in $(seq "$kills"); do
     case "$landed" in *"render done") landed="writing results/ after layer ${landed:6:1}'s render" ;; esac
     unfinished=$(cd "$work/killed" && ls -d layer-*/*.tmp results.tmp results.old 2>/dev/null | tr '\n' ' ' || true)
     finished_outputs > "$work/finished-before-$i"
+    if [ "$compared_layers" = 1,2 ] && [[ "$landed" =~ ^layer\ ([0-9])/2\ cfd\ running ]]; then
+        compared_layers=$(seq -s, 1 "${BASH_REMATCH[1]}")
+    fi
     verdicts+=("kill $i: layer $layer $stage + $delay s, SIG$signal${lingering:+ (outlived it, killed:$lingering)}; landed: ${landed:-before any stage}; left unfinished: ${unfinished:-nothing}")
     echo "${verdicts[-1]}"
 done
@@ -203,12 +209,13 @@ for i in $(seq "$kills"); do
     [ -z "$redone" ] || problem="$problem${problem:+; }finished before it but run again:$redone"
     if [ -z "$problem" ]; then verdicts[i-1]="ok ${verdicts[i-1]}"; else verdicts[i-1]="FAILED ${verdicts[i-1]}: $problem"; fi
 done
-if comparison=$(python3 "$root/tests/study/compare_results.py" "$work/reference/results" "$work/killed/results" 2>&1); then
-    echo "final results against the uninterrupted run: within 1 %"
+if comparison=$(python3 "$root/tests/study/compare_results.py" "$work/reference/results" "$work/killed/results" \
+        --layers "$compared_layers" 2>&1); then
+    echo "final results against the uninterrupted run (layers $compared_layers): within 1 %"
     echo "$comparison" | sed 's/^/  /'
     final=ok
 else
-    echo "final results against the uninterrupted run: DIFFERENT"
+    echo "final results against the uninterrupted run (layers $compared_layers): DIFFERENT"
     echo "$comparison" | sed 's/^/  /'
     final=failed
 fi

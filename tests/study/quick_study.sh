@@ -6,10 +6,13 @@
 #   2. in a second copy, killed (SIGKILL to the whole process group) while
 #      layer 1's melt is running, after its first write, then run again: it
 #      continues that melt from the written time (the solver restarts from
-#      it, the function objects with their track records) and ends with
-#      the layers.csv and tracks.csv of run 1 (compare_results.py: the
+#      it, the function objects with their track records): layer 1's rows
+#      of layers.csv and tracks.csv are run 1's (compare_results.py: the
 #      same to the melt's round-off sensitivity, 1 %; the first track,
-#      finished before the kill, digit for digit);
+#      finished before the kill, digit for digit); layer 2, raked and
+#      melted on a surface that differs in the last digits, is another
+#      realisation of a chaotic melt (compare_results.py says how much one
+#      differs) and passes check_study.py's physical checks, as run 1 does;
 #   3. a solver failure in layer 2: a copy of run 1 without layer 2's melt,
 #      whose CFD template now stops the solver (maxTemperature below the
 #      melting point): the study stops naming layer 2's cfd stage, keeps
@@ -89,7 +92,8 @@ resumed_from=$(awk '/^Time = /{print $3; exit}' "$work/resumed/layer-01/cfd/log.
 [ -f "$work/resumed/layer-01/cfd/log.meltPoolFoam.1" ] && awk -v t="$resumed_from" -v w="$first_write" 'BEGIN{exit !(t > w)}' \
     || { echo "layer 1's melt did not continue from its written time (first step to $resumed_from s)"; exit 1; }
 echo "resumed run: layer 1's melt continued from t = $first_write s"
-/usr/bin/python3 "$root/tests/study/compare_results.py" "$kept/once/results" "$work/resumed/results"
+/usr/bin/python3 "$root/tests/study/compare_results.py" "$kept/once/results" "$work/resumed/results" --layers 1
+/usr/bin/python3 "$root/tests/study/check_study.py" "$work/resumed" 2
 # Layer 1's first track was melted and solidified before the restart: its
 # figures come from the function objects' kept records, digit for digit.
 [ "$(sed -n 2p "$kept/once/results/tracks.csv")" = "$(sed -n 2p "$work/resumed/results/tracks.csv")" ] \

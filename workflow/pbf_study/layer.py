@@ -73,26 +73,41 @@ class Layer:
 
     # -------------------------------------------------------------- dem
     def dem(self, tmp):
-        """LIGGGHTS pours the supply and rakes it over the floor; the particles also as .vtp."""
+        """LIGGGHTS pours the supply and rakes it over the floor: in tmp the
+        bed that is melted (also as .vtp), and in tmp/replicate-N the beds
+        raked again with other seeds for the bed statistics
+        (raking/replicates)."""
         check_stl(self.path("floor.stl"))
-        command = ["stdbuf", "-o0", os.environ.get("PBF_LIGGGHTS", "liggghts-pbf"),
-                   "-in", project_file("liggghts-inputs", "in.rake"), "-log", "none"]
-        for name, value in self.rake_variables(tmp).items():
-            command += ["-var", name, str(value)]
-        run(self.on_ranks(command), self.log("dem"))
-        dump = os.path.join(tmp, "particles.dump")
-        if not os.path.isfile(dump):
-            raise StageError("LIGGGHTS wrote no particles.dump (log: %s)" % self.log("dem"))
-        self.mass_account(tmp)
+        for replicate in range(self.study["raking"]["replicates"]):
+            outdir = self.replicate_directory(tmp, replicate)
+            log = self.replicate_log("dem", replicate)
+            command = ["stdbuf", "-o0", os.environ.get("PBF_LIGGGHTS", "liggghts-pbf"),
+                       "-in", project_file("liggghts-inputs", "in.rake"), "-log", "none"]
+            for name, value in self.rake_variables(outdir, replicate).items():
+                command += ["-var", name, str(value)]
+            run(self.on_ranks(command), log)
+            if not os.path.isfile(os.path.join(outdir, "particles.dump")):
+                raise StageError("LIGGGHTS wrote no particles.dump (log: %s)" % log)
+            self.mass_account(outdir)
         # ParaView: this LIGGGHTS build has no VTK dump.
-        run([bridge(), "particles-vtp", "--dump", dump, "--out", os.path.join(tmp, "particles.vtp")],
-            self.log("dem-vtp"))
+        run([bridge(), "particles-vtp", "--dump", os.path.join(tmp, "particles.dump"),
+             "--out", os.path.join(tmp, "particles.vtp")], self.log("dem-vtp"))
 
-    def rake_variables(self, outdir):
-        """in.rake's -var values for this layer."""
+    # Rake number `replicate` (0-based) of a layer is kept in <stage>/replicate-N
+    # and log.<stage>-replicate-N, N = replicate + 1; the first, the bed that
+    # is melted, in <stage>/ and log.<stage> themselves.
+    @staticmethod
+    def replicate_directory(directory, replicate):
+        return directory if replicate == 0 else os.path.join(directory, "replicate-%d" % (replicate + 1))
+
+    def replicate_log(self, stage, replicate):
+        return self.log(stage if replicate == 0 else "%s-replicate-%d" % (stage, replicate + 1))
+
+    def rake_variables(self, outdir, replicate=0):
+        """in.rake's -var values for this layer's raking number `replicate` (0: the bed that is melted)."""
         s, g = self.study, self.geometry
         powder, supply, raking = s["powder"], s["supply"], s["raking"]
-        seed, seed_psd = layer_seeds(powder["seed"], self.number)
+        seed, seed_psd = layer_seeds(powder["seed"], self.number, replicate)
         zplat, zblade = g.platform(self.number), g.blade(self.number)
         return {
             "outdir": outdir,
@@ -118,12 +133,17 @@ class Layer:
 
     # -------------------------------------------------------------- bed
     def bed(self, tmp):
-        """The bridge's bed metrics of the raked bed, and its height map as PNG."""
+        """The bridge's bed metrics of every raked bed (the melted one in
+        tmp, the replicates in tmp/replicate-N), and the melted bed's
+        height map as PNG."""
         g = self.geometry
-        run([bridge(), "bed-metrics", "--dump", self.path("dem", "particles.dump"), "--out", tmp,
-             "--window", "0", number(g.length), "0", number(g.width),
-             "--floor-height", number(self.floor_height()), "--blade-height", number(g.blade(self.number)),
-             "--periodic", "y"], self.log("bed"))
+        for replicate in range(self.study["raking"]["replicates"]):
+            outdir = self.replicate_directory(tmp, replicate)
+            run([bridge(), "bed-metrics",
+                 "--dump", os.path.join(self.replicate_directory(self.path("dem"), replicate), "particles.dump"),
+                 "--out", outdir, "--window", "0", number(g.length), "0", number(g.width),
+                 "--floor-height", number(self.floor_height()), "--blade-height", number(g.blade(self.number)),
+                 "--periodic", "y"], self.replicate_log("bed", replicate))
         run([sys.executable, project_file("surface-bridge", "scripts", "plot-height-map"),
              os.path.join(tmp, "height-map-1.csv"), os.path.join(tmp, "height-map.png")], self.log("bed-plot"))
 
@@ -133,8 +153,8 @@ class Layer:
             return self.geometry.platform(1)
         return float(self.previous.surface()["meanHeight"])
 
-    def bed_metrics(self):
-        with open(self.path("bed", "bed-metrics.csv")) as file:
+    def bed_metrics(self, replicate=0):
+        with open(os.path.join(self.replicate_directory(self.path("bed"), replicate), "bed-metrics.csv")) as file:
             return next(csv.DictReader(file))
 
     def mass_account(self, dem=None):

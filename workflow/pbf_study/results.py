@@ -4,6 +4,7 @@ stages of every finished layer."""
 import csv
 import glob
 import os
+import statistics
 
 from .bridge import read_dictionary
 from .geometry import number
@@ -14,6 +15,8 @@ from .staging import recorded_times, remove
 LAYER_COLUMNS = [
     "layer", "platformHeight_m", "bladeHeight_m", "particles", "coverage", "packingFraction",
     "meanBedHeight_m", "meanFloorHeight_m", "effectiveGap_m",
+    "bedReplicates", "coverage_mean", "coverage_std", "packingFraction_mean", "packingFraction_std",
+    "meanBedHeight_mean_m", "meanBedHeight_std_m",
     "voxelisedParticleVolume_m3", "solidBelowVolume_m3", "metalVolumeIn_m3", "metalVolumeOut_m3",
     "sampledMetalVolume_m3", "sampledSolidVolume_m3", "meanSurfaceHeight_m", "Sa_m", "Sq_m", "Sz_m",
     "detachedMetalCreatedFraction",
@@ -37,6 +40,25 @@ def _csv_rows(pattern):
         return list(csv.DictReader(line for line in file if line.strip()))
 
 
+# The bed metrics over the layer's rakes (raking/replicates): (metric of
+# bed-metrics.csv, column of its mean, column of its sample standard
+# deviation, empty for one rake). Not the effective gap: the blade height
+# minus the mean floor height, the same for every rake on the layer's floor.
+REPLICATED_BED_METRICS = (("coverage", "coverage_mean", "coverage_std"),
+                          ("packingFraction", "packingFraction_mean", "packingFraction_std"),
+                          ("meanBedHeight_m", "meanBedHeight_mean_m", "meanBedHeight_std_m"))
+
+
+def bed_statistics(layer):
+    beds = [layer.bed_metrics(replicate) for replicate in range(layer.study["raking"]["replicates"])]
+    row = {"bedReplicates": len(beds)}
+    for metric, mean_column, std_column in REPLICATED_BED_METRICS:
+        values = [float(bed[metric]) for bed in beds]
+        row[mean_column] = repr(statistics.mean(values))
+        row[std_column] = repr(statistics.stdev(values)) if len(values) > 1 else ""
+    return row
+
+
 def layer_row(layer):
     bed = layer.bed_metrics()
     account = layer.mass_account()
@@ -46,7 +68,7 @@ def layer_row(layer):
     dispersion = _csv_rows(layer.path("cfd", "postProcessing", "metalDispersion", "*", "metalDispersion.csv"))
     particle_volume = (float(voxelised["particleVolume"]) - float(voxelised["clippedVolume"])
                        - float(voxelised["floorOverlapVolume"]))
-    return {
+    row = {
         "layer": layer.number,
         "platformHeight_m": number(layer.geometry.platform(layer.number)),
         "bladeHeight_m": number(layer.geometry.blade(layer.number)),
@@ -80,6 +102,8 @@ def layer_row(layer):
         "particlesPushedPastEnd": account["past"],
         "particlesLost": account["lost"],
     }
+    row.update(bed_statistics(layer))
+    return row
 
 
 def track_rows(layer):
@@ -115,8 +139,13 @@ def _plot(directory, layers, tracks):
     um = 1e6
     n = [int(r["layer"]) for r in layers]
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
-    axes[0].plot(n, [float(r["coverage"]) for r in layers], "o-")
+    axes[0].plot(n, [float(r["coverage"]) for r in layers], "o-", label="the bed melted")
+    if layers and layers[0]["coverage_std"] != "":
+        axes[0].errorbar(n, [float(r["coverage_mean"]) for r in layers],
+                         yerr=[float(r["coverage_std"]) for r in layers], fmt="s", capsize=4,
+                         label="mean +/- std of %d rakes" % int(layers[0]["bedReplicates"]))
     axes[0].set_ylabel("powder-covered area ratio")
+    axes[0].legend()
     axes[1].plot(n, [float(r["effectiveGap_m"]) * um for r in layers], "o-", label="effective gap")
     axes[1].plot(n, [(float(r["bladeHeight_m"]) - float(r["platformHeight_m"])) * um for r in layers],
                  "k--", label="set gap")

@@ -141,7 +141,8 @@ SCHEMA = {
         "friction": (non_negative, "sliding friction coefficient"),
         "rollingFriction": (non_negative, "rolling friction coefficient (cdt)"),
         "surfaceEnergy": (length, "JKR surface energy gamma [J/m^2] (calibrated)"),
-        "seed": (count, "random seed of layer 1 (layer k uses seed + k - 1)"),
+        "seed": (count, "random seed: the first prime from it on seeds layer 1's raking, the next ones the layers "
+                         "above (workflow/pbf_study/seeds.py)"),
     },
     "supply": {
         "length": (length, "length of the powder supply at the platform edge [m]"),
@@ -157,6 +158,8 @@ SCHEMA = {
         "gap": (length, "blade height above the nominal layer top [m]"),
         "runIn": (length, "blade travel over a flat floor between the supply and the platform [m]"),
         "timeStepFraction": (fraction, "DEM time step as a fraction of the Rayleigh time"),
+        "replicates": (count, "rakes of every layer with different seeds, for the bed metrics' mean and "
+                       "standard deviation (layers.csv); the first is the bed that is melted"),
     },
     "laser": {
         "model": (one_of("firstHitGaussian", "surfaceGaussian"),
