@@ -22,9 +22,14 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 failures=0
 
-study() {   # study NAME SED-EXPRESSION: a copy of the quick study with one edit
+study() {   # study NAME SED-EXPRESSION: a copy of the default study with one edit
     mkdir -p "$work/$1/system"
     sed "$2" "$root/cases/two-layer-study/system/studyDict" > "$work/$1/system/studyDict"
+    # an edit that matches nothing would run the whole default study
+    if cmp -s "$root/cases/two-layer-study/system/studyDict" "$work/$1/system/studyDict"; then
+        echo "study_bad_input.sh: '$2' changes nothing in cases/two-layer-study/system/studyDict: mend the test"
+        exit 1
+    fi
     cp "$root/cases/quick-study/Allrun" "$work/$1/"
 }
 
@@ -47,7 +52,7 @@ study missing '/^    gap         60e-6;/d'
 expect_failure missing "missing entry raking/gap"
 study wrong-kind 's/^layers          2;/layers          two;/'
 expect_failure wrong-kind "entry layers = 'two'" "positive whole number"
-study gamma 's/^    surfaceEnergy   8e-3;/    surfaceEnergy   0;/'
+study gamma 's/^    surfaceEnergy   0.98e-3;/    surfaceEnergy   0;/'
 expect_failure gamma "entry powder/surfaceEnergy = '0'" "must be a positive number"
 study youngs 's/^    youngsModulus   1e9;/    youngsModulus   -1e9;/'
 expect_failure youngs "entry powder/youngsModulus = '-1e9'" "must be a positive number"
