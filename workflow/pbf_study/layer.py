@@ -23,6 +23,7 @@ from .staging import StageError, clock, remove, run
 from .surfaces import check_stl
 
 STAGES = ("floor", "dem", "bed", "cfd", "sample", "render")
+GRAVITY = 9.81   # [m/s^2], as in.rake's fix gravity
 RESUMABLE = ("cfd",)   # a melt killed after a write continues from that time
 # A failure here is a warning: the layer's results stand, the next layers
 # run, and the next Allrun tries the stage again.
@@ -117,11 +118,15 @@ class Layer:
             "xplat_lo": 0, "xplat_hi": number(g.length), "ylo": 0, "yhi": number(g.width),
             "zplat": number(zplat), "zlo": number(g.bottom),
             # The supply is poured onto its floor at the blade's height. The
-            # box reaches twice the pour's height above it: the blade heaps
-            # the powder up its face (seen at E 1e9: particles leaving a box
-            # 50 um above the pour's top).
+            # box reaches twice the pour's height above it, where the blade
+            # heaps the powder up its face (seen at E 1e9: particles leaving
+            # a box 50 um above the pour's top), and at least as high as a
+            # particle thrown up at twice the blade's speed rises, (2 v)^2 /
+            # 2 g (4.6 mm at 150 mm/s): at gamma 0.98 mJ/m^2 the default
+            # study's rakes lost 36-69 of 2400 particles through a top 1.1
+            # mm above the blade, and none through one 5 mm above it.
             "zins_lo": number(zblade + 5e-6), "zins_hi": number(zblade + supply["height"]),
-            "zhi": number(zblade + 2 * supply["height"]),
+            "zhi": number(zblade + max(2 * supply["height"], 2 * raking["bladeSpeed"] ** 2 / GRAVITY)),
             "xsup": supply["length"], "npart": supply["particles"],
             "dosing": supply["dosingFactor"], "packing": supply["layerPacking"],
             "vblade": raking["bladeSpeed"], "gap": raking["gap"], "dtfrac": raking["timeStepFraction"],
