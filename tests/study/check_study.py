@@ -90,6 +90,7 @@ def check_replicates(layer, row, check, failures):
         log = open(os.path.join(layer, "log.dem" + ("-" + name if name else "")), errors="replace").readline()
         seeds.append(int(re.search(r"-var seed (\d+)", log).group(1)))
         if os.path.abspath(os.path.join(layer, "floor.stl")) not in log:
+            print("%s %s: not raked on the layer's floor.stl: %s" % (os.path.basename(layer), name or "dem", log))
             failures.append("%s %s floor" % (layer, name or "dem"))
         with open(os.path.join(layer, "dem", name, "log.liggghts")) as file:
             words = [line.split() for line in file if line.startswith("MASS: ")][0]

@@ -23,7 +23,7 @@ from .staging import StageError, clock, remove, run
 from .surfaces import check_stl
 
 STAGES = ("floor", "dem", "bed", "cfd", "sample", "render")
-GRAVITY = 9.81   # [m/s^2], as in.rake's fix gravity
+GRAVITY = 9.81   # [m/s^2], in.rake's gravity (passed to it)
 RESUMABLE = ("cfd",)   # a melt killed after a write continues from that time
 # A failure here is a warning: the layer's results stand, the next layers
 # run, and the next Allrun tries the stage again.
@@ -129,6 +129,7 @@ class Layer:
             "zhi": number(zblade + max(2 * supply["height"], 2 * raking["bladeSpeed"] ** 2 / GRAVITY)),
             "xsup": supply["length"], "npart": supply["particles"],
             "dosing": supply["dosingFactor"], "packing": supply["layerPacking"],
+            "gravity": GRAVITY,
             "vblade": raking["bladeSpeed"], "gap": raking["gap"], "dtfrac": raking["timeStepFraction"],
             "runin": raking["runIn"],
             "dens": powder["density"], "E": powder["youngsModulus"], "nu": powder["poissonsRatio"],
