@@ -44,7 +44,8 @@
 #     stdbuf -o0 liggghts-pbf -in in.rake -log none -var outdir /tmp/rake
 # From another directory pass the mesh script:
 #     liggghts-pbf -in /path/in.rake -log none -var outdir /tmp/rake \
-#         -var meshtool /path/liggghts-inputs/meshes/make_meshes.py
+#         -var meshtool /path/liggghts-inputs/meshes/make_meshes.py \
+#         -var decks /path/liggghts-inputs
 # Another floor (e.g. the solidified surface of the previous layer):
 #     ... -var floor /path/floor.stl -var zplat <nominal platform z>
 # Every parameter below is an index variable: "-var name value" overrides
@@ -158,11 +159,14 @@
 # needs (after the first step).
 #
 # Number of processes: insert/pack inserts a different realisation on a
-# different number of MPI ranks; compare runs at equal rank counts.
+# different number of MPI ranks; compare runs at equal rank counts. The
+# ranks split the periodic width y (processors 1 * 1, below).
 
 # ---------------------------------------------------------------- parameters
 variable outdir     index out.rake
 variable meshtool   index meshes/make_meshes.py   # STL writer (python3)
+variable decks      index .           # directory of in.powder (included)
+variable deck       string in.rake    # this deck's name, for the errors of in.powder
 # platform floor: an STL surface; default the flat one the deck writes
 variable floor      index ${outdir}/floor_flat.stl
 
@@ -276,17 +280,14 @@ variable contact_value   index on
 # not published for this powder), discretised into 7 classes
 # d_k = d50 * gsd^(0.75 k), k = -3..3, with the standard-normal mass
 # fractions of bins of width 0.75 ln gsd (the outer classes take the
-# tails); the table and the derivation are in in.pour_settle:
+# tails); the table, the derivation and the defaults of d50 and gsd are in
+# in.powder:
 #   class   1      2      3      4      5      6      7
 #   d/um  16.24  20.34  25.47  31.90  39.95  50.04  62.67   (gsd 1.35)
 #   mass  .03040 .09990 .22353 .29234 .22353 .09990 .03040
-variable d50        index 31.9e-6
-variable gsd        index 1.35
 
 # integration: dt = dtfrac x the Rayleigh time of the smallest class
-# (computed below). 0.2 is the usual upper bound for Hertz DEM; the
-# JKR contact is Hertz-stiff in compression and softer in tension, so the
-# same bound holds. Defaults (E 1e9): T_R = 1.00e-7 s, dt = 2.0e-8 s, and
+# (in.powder). Defaults (E 1e9): T_R = 1.00e-7 s, dt = 2.0e-8 s, and
 # the Hertz contact of the smallest particle with the blade at 0.15 m/s
 # lasts ~5.7e-7 s = 29 steps. dt on the command line overrides.
 variable dtfrac     index 0.2
@@ -325,8 +326,7 @@ variable thermo_every index 2000       # steps
 # errors name no parameter). "quit 1": LIGGGHTS 3.8's quit takes no
 # argument, so this stops the run with "ERROR: Illegal quit command" and
 # exit status 1, after the deck's own ERROR line.
-# The powder: the PSD must give particles (checked before the first
-# formula that divides by a radius).
+# The powder: in.powder checks that the PSD gives particles.
 # The contact parameters: the pour runs without model jkr, so its own
 # check of gamma would come only after it.
 if "${gamma} <= 0.0" then &
@@ -335,21 +335,8 @@ if "${E} <= 0.0" then &
     "print 'ERROR: in.rake: E = ${E} Pa: the Young modulus must be > 0'" "quit 1"
 if "${npart} < 1" then &
     "print 'ERROR: in.rake: npart = ${npart}: the number of particles to insert must be at least 1'" "quit 1"
-if "${d50} <= 0.0" then &
-    "print 'ERROR: in.rake: d50 = ${d50} m: the median diameter of the PSD must be > 0'" "quit 1"
-if "${gsd} < 1.0" then &
-    "print 'ERROR: in.rake: gsd = ${gsd}: the geometric standard deviation of the PSD must be >= 1'" "quit 1"
-variable r1  equal 0.5*${d50}*${gsd}^(-2.25)
-variable r2  equal 0.5*${d50}*${gsd}^(-1.5)
-variable r3  equal 0.5*${d50}*${gsd}^(-0.75)
-variable r4  equal 0.5*${d50}
-variable r5  equal 0.5*${d50}*${gsd}^(0.75)
-variable r6  equal 0.5*${d50}*${gsd}^(1.5)
-variable r7  equal 0.5*${d50}*${gsd}^(2.25)
-variable dmax equal 2.0*v_r7
-# particle volumes ~1e-15..1e-13 m^3 are below the default volume_limit
-# (1e-12) of particletemplate/sphere, regions below 1e-10 m^3
-variable vlim_p equal 1.0e-3*4.0/3.0*PI*v_r1^3
+include ${decks}/in.powder
+# regions' default volume_limit is 1e-10 m^3
 variable vlim_r equal 1.0e-22
 
 # The periodic width: at least 15 median diameters, so that a particle's
@@ -366,10 +353,8 @@ if "${runin} <= 0.0" then &
 # Dosing: the particles that fill the run-in and the platform up to the
 # blade at the packing fraction packing, (xplat_hi - xplat_lo + runin)
 # (yhi - ylo) gap packing / (mean particle volume), the mean over the PSD's
-# number distribution, 1 / sum(w_k / V_k) with w_k its mass fractions
-# (below). npart must be dosing times that, dosing >= 1.5: the surplus the
-# blade pushes past the platform end.
-variable vmean equal 1.0/(0.03040/v_r1^3+0.09990/v_r2^3+0.22353/v_r3^3+0.29234/v_r4^3+0.22353/v_r5^3+0.09990/v_r6^3+0.03040/v_r7^3)*4.0*PI/3.0
+# number distribution (in.powder). npart must be dosing times that,
+# dosing >= 1.5: the surplus the blade pushes past the platform end.
 variable nfill     equal ceil((${xplat_hi}-${xplat_lo}+${runin})*v_width*${gap}*${packing}/v_vmean)
 variable nrequired equal ceil(${dosing}*v_nfill)
 if "${dosing} < 1.5" then &
@@ -399,11 +384,6 @@ variable hblade   equal ${zhi}-5.0e-6-v_zblade
 variable xraked   equal v_xstop-${tblade}             # blade back at stop
 variable tmove    equal (v_xstop-v_xblade0)/${vblade}
 
-# Rayleigh time of the smallest particle (as in in.pour_settle)
-variable Gshear equal ${E}/(2.0*(1.0+${nu}))
-variable tR     equal PI*v_r1*sqrt(${dens}/v_Gshear)/(0.1631*${nu}+0.8766)
-variable dtauto equal ${dtfrac}*v_tR
-variable dt     index ${dtauto}
 variable nchunk equal ceil(${tchunk}/${dt})
 variable npour  equal ceil(${tpour_min}/${dt})
 variable nmove  equal ceil(v_tmove/${dt})
@@ -454,6 +434,11 @@ boundary        f p f
 newton          off
 communicate     single vel yes
 units           si
+# MPI ranks split the periodic width y only: every slab across y holds an
+# equal share of the heap wherever the blade has pushed it, while slabs
+# along x (LIGGGHTS' choice for this long box) leave the supply's rank with
+# all the work during the pour and most of it during the stroke
+processors      1 * 1
 
 region          domain block ${xlo} ${xhi} ${ylo} ${yhi} ${zlo} ${zhi} units box volume_limit ${vlim_r}
 create_box      2 domain
@@ -488,16 +473,7 @@ fix walls  all wall/gran model hertz tangential history rolling_friction cdt &
 
 fix gravi all gravity ${gravity} vector 0.0 0.0 -1.0
 
-fix pts1 all particletemplate/sphere 15485917 atom_type 1 density constant ${dens} radius constant ${r1} volume_limit ${vlim_p}
-fix pts2 all particletemplate/sphere 15485927 atom_type 1 density constant ${dens} radius constant ${r2} volume_limit ${vlim_p}
-fix pts3 all particletemplate/sphere 15485933 atom_type 1 density constant ${dens} radius constant ${r3} volume_limit ${vlim_p}
-fix pts4 all particletemplate/sphere 15485941 atom_type 1 density constant ${dens} radius constant ${r4} volume_limit ${vlim_p}
-fix pts5 all particletemplate/sphere 15485959 atom_type 1 density constant ${dens} radius constant ${r5} volume_limit ${vlim_p}
-fix pts6 all particletemplate/sphere 15485989 atom_type 1 density constant ${dens} radius constant ${r6} volume_limit ${vlim_p}
-fix pts7 all particletemplate/sphere 15485993 atom_type 1 density constant ${dens} radius constant ${r7} volume_limit ${vlim_p}
-fix pdd all particledistribution/discrete/massbased ${seed_psd} 7 &
-    pts1 0.03040 pts2 0.09990 pts3 0.22353 pts4 0.29234 &
-    pts5 0.22353 pts6 0.09990 pts7 0.03040
+include ${decks}/in.powder_templates
 
 region insreg block ${xsup_lo} ${xplat_lo} ${ylo} ${yhi} ${zins_lo} ${zins_hi} units box volume_limit ${vlim_r}
 

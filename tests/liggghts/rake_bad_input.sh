@@ -38,7 +38,7 @@ expect() {
     local rc=0
     # stdbuf: Error::one aborts without flushing stdout
     stdbuf -o0 -e0 "$PBF_LIGGGHTS" -in "$root/liggghts-inputs/in.rake" -log none \
-        -var outdir "$work/$label" -var meshtool "$meshtool" "$@" > "$label.log" 2>&1 || rc=$?
+        -var outdir "$work/$label" -var meshtool "$meshtool" -var decks "$root/liggghts-inputs" "$@" > "$label.log" 2>&1 || rc=$?
     local line
     line=$(grep -m1 'ERROR' "$label.log" || true)
     if [ "$rc" -ne 0 ] && grep -q "$text" <<< "$line"

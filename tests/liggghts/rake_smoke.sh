@@ -84,7 +84,7 @@ zplat=${4:-0.0} gap=60.0e-6 xplat_hi=0.4e-3 yhi=0.48e-3 runin=0.1e-3
 # a box reaching 1 mm above it (as the study's dem stage: twice the pour).
 above() { python3 -c "print($zplat + $gap + $1)"; }
 if ! stdbuf -o0 "$PBF_LIGGGHTS" -in "$root/liggghts-inputs/in.rake" -log none \
-    -var outdir out -var meshtool "$root/liggghts-inputs/meshes/make_meshes.py" -var E 1.0e7 \
+    -var outdir out -var meshtool "$root/liggghts-inputs/meshes/make_meshes.py" -var decks "$root/liggghts-inputs" -var E 1.0e7 \
     -var npart 1050 -var xsup 0.2e-3 -var xplat_hi "$xplat_hi" -var yhi "$yhi" -var runin "$runin" \
     -var zhi "$(above 1.0e-3)" -var zins_lo "$(above 5e-6)" -var zins_hi "$(above 0.5e-3)" \
     -var zplat "$zplat" -var gap "$gap" ${floor_stl:+-var floor "$floor_stl"} \

@@ -25,7 +25,7 @@ status=0
 run() {   # run LABEL [-var NAME VALUE ...]
     local label=$1; shift
     stdbuf -o0 -e0 "$PBF_LIGGGHTS" -in "$deck" -log none -var outdir "$work/$label" \
-        -var meshtool "$meshtool" "$@" > "$label.log" 2>&1
+        -var meshtool "$meshtool" -var decks "$root/liggghts-inputs" "$@" > "$label.log" 2>&1
 }
 
 if ! run pile -var rdish 0.2e-3; then

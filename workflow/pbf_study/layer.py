@@ -113,6 +113,7 @@ class Layer:
         return {
             "outdir": outdir,
             "meshtool": project_file("liggghts-inputs", "meshes", "make_meshes.py"),
+            "decks": project_file("liggghts-inputs"),
             "floor": self.path("floor.stl"),
             "seed": seed, "seed_psd": seed_psd,
             "xplat_lo": 0, "xplat_hi": number(g.length), "ylo": 0, "yhi": number(g.width),
