@@ -164,8 +164,8 @@
 
 # ---------------------------------------------------------------- parameters
 variable outdir     index out.rake
-variable meshtool   index meshes/make_meshes.py   # STL writer (python3)
 variable decks      index .           # directory of in.powder (included)
+variable meshtool   index ${decks}/meshes/make_meshes.py   # STL writer (python3)
 variable deck       string in.rake    # this deck's name, for the errors of in.powder
 # platform floor: an STL surface; default the flat one the deck writes
 variable floor      index ${outdir}/floor_flat.stl
