@@ -281,7 +281,17 @@ class Layer:
         self.set_entry(tmp, "system/controlDict", "writeInterval", number(melt["writeInterval"]))
         self.set_entry(tmp, "system/controlDict", "functions/meltPoolDimensions/referenceHeight",
                        number(g.platform(self.number)))
+        self.set_entry(tmp, "system/controlDict", "functions/meltPoolDimensions/keyholeLimit",
+                       number(self.keyhole_limit()))
         return end_time
+
+    def keyhole_limit(self):
+        """The lowest a keyhole may reach: the bottom of the uniform cells
+        (mesh/grading/belowFloor under the floor), or, on a uniform mesh,
+        one cell above the plate's bottom, which is held at the initial
+        temperature."""
+        band = self.geometry.uniform_band(self.number)
+        return max(band[0], self.geometry.bottom) if band else self.geometry.bottom + self.geometry.cell_size
 
     def decompose(self, tmp):
         """decomposePar by the studyDict's decomposition into `ranks` subdomains."""
@@ -325,8 +335,21 @@ class Layer:
             left = clock(seconds * (1 - done) / done) if done > 0 else "unknown"
             self.report("t = %.4g of %.4g s (%.1f %%), %s in this run, ~%s left at its pace"
                         % (reached, end_time, 100 * reached / end_time, clock(seconds), left))
-        run(self.on_ranks(["meltPoolFoam", "-case", tmp] + (["-parallel"] if ranks > 1 else [])), log,
-            watch=progress, every=self.progress_seconds)
+        try:
+            run(self.on_ranks(["meltPoolFoam", "-case", tmp] + (["-parallel"] if ranks > 1 else [])), log,
+                watch=progress, every=self.progress_seconds)
+        except StageError:
+            with open(log, errors="replace") as file:
+                reached = [line.strip() for line in file if "the keyhole reaches" in line]
+            if reached:
+                raise StageError(
+                    "layer %d's keyhole left the uniform cells (log: %s):\n  %s\nIn system/studyDict deepen "
+                    "mesh/grading/belowFloor (the uniform cells under the floor, now %g m) and domain/substrate "
+                    "(the plate, now %g m) and run ./Allrun again: the finished layers are kept and this "
+                    "melt starts afresh" % (self.number, log, reached[0],
+                                            self.geometry.platform(self.number) - self.keyhole_limit(),
+                                            -self.geometry.bottom))
+            raise
         if ranks > 1:
             run(["reconstructPar", "-case", tmp], os.path.join(tmp, "log.reconstructPar"))
 

@@ -19,13 +19,19 @@ LAYER_COLUMNS = [
     "meanBedHeight_mean_m", "meanBedHeight_std_m",
     "voxelisedParticleVolume_m3", "solidBelowVolume_m3", "metalVolumeIn_m3", "metalVolumeOut_m3",
     "sampledMetalVolume_m3", "sampledSolidVolume_m3", "meanSurfaceHeight_m", "Sa_m", "Sq_m", "Sz_m",
-    "detachedMetalCreatedFraction",
+    "detachedMetalCreatedFraction", "residue_m3", "residueFraction",
+    "spatterBodies", "spatterVolume_m3", "spatterSolidVolume_m3", "spatterMaxDiameter_m", "spatterMaxSpeed_m_per_s",
+    "absorbedEnergy_J", "boundaryEnergyShare", "heldCellMaxT_K", "relativeEnergyImbalance",
+    "relativeMetalMassChange",
     "particlesInserted", "particlesOnPlatform", "particlesOnRunIn", "particlesLeftOnSupply",
     "particlesPushedPastEnd", "particlesLost",
 ]
 TRACK_COLUMNS = [
     "layer", "track", "depth_m", "width_m", "length_m", "peakTemperature_K",
     "G_mean_K_per_m", "R_mean_m_per_s", "coolingRate_mean_K_per_s", "solidificationEvents",
+    "keyholeDepth_max_m", "keyholeDepth_settled_mean_m", "keyholeDepth_settled_fluctuation_m",
+    "keyholeDeepening_m_per_s", "residueFraction_end", "spatterBodies_max", "spatterMaxDiameter_m",
+    "spatterMaxSpeed_m_per_s",
 ]
 
 
@@ -49,6 +55,76 @@ REPLICATED_BED_METRICS = (("coverage", "coverage_mean", "coverage_std"),
                           ("meanBedHeight_m", "meanBedHeight_mean_m", "meanBedHeight_std_m"))
 
 
+def melt_records(layer):
+    """The melt's per-step series: metalDispersion's rows and
+    meltPoolDimensions' per-step pool, and energyBalance's rows."""
+    cfd = layer.path("cfd", "postProcessing")
+    return (_csv_rows(os.path.join(cfd, "metalDispersion", "*", "metalDispersion.csv")),
+            _csv_rows(os.path.join(cfd, "meltPoolDimensions", "*", "meltPool.csv")),
+            _csv_rows(os.path.join(cfd, "energyBalance", "*", "energyBalance.csv")))
+
+
+def _largest(rows, column):
+    return repr(max(float(r[column]) for r in rows)) if rows else ""
+
+
+def melt_figures(dispersion, energy):
+    """The layer's residue and spatter at the melt's end (and the largest
+    spatter over it), and its energy account: the share of the absorbed
+    energy that left through the held boundary (the plate's bottom), the
+    hottest cell beside it, the imbalance and the metal mass change."""
+    end = dispersion[-1] if dispersion else {}
+    last = energy[-1] if energy else {}
+    absorbed = float(last["absorbedEnergy_J"]) if last else 0.0
+    return {
+        "residue_m3": end.get("residue_m3", ""), "residueFraction": end.get("residueFraction", ""),
+        "spatterBodies": end.get("spatterBodies", ""), "spatterVolume_m3": end.get("spatterVolume_m3", ""),
+        "spatterSolidVolume_m3": end.get("spatterSolidVolume_m3", ""),
+        "spatterMaxDiameter_m": _largest(dispersion, "spatterMaxDiameter_m"),
+        "spatterMaxSpeed_m_per_s": _largest(dispersion, "spatterMaxSpeed_m_per_s"),
+        "absorbedEnergy_J": last.get("absorbedEnergy_J", ""),
+        # boundaryEnergy_J is the heat in through the boundaries: out is its negative
+        "boundaryEnergyShare": repr(-float(last["boundaryEnergy_J"]) / absorbed) if absorbed > 0 else "",
+        "heldCellMaxT_K": last.get("heldCellMaxT_K", ""),
+        "relativeEnergyImbalance": last.get("relativeImbalance", ""),
+        "relativeMetalMassChange": last.get("relativeMetalMassChange", ""),
+    }
+
+
+def keyhole_figures(pool, start, beam_on):
+    """The keyhole of one track from the per-step pool: its largest depth
+    while the beam is on, and over the second half of that time (the part
+    a keyhole can have settled in: a steady depth takes a few interaction
+    times, 2 r0 / V) its mean, its fluctuation (max - min) and how fast it
+    still deepens (the mean of the last quarter minus that of the third,
+    over a quarter's time)."""
+    rows = [(float(r["time"]), float(r["keyholeDepth_m"])) for r in pool
+            if start <= float(r["time"]) <= start + beam_on]
+    third = [d for t, d in rows if start + beam_on / 2 <= t < start + 3 * beam_on / 4]
+    fourth = [d for t, d in rows if t >= start + 3 * beam_on / 4]
+    if not third or not fourth:
+        return {"keyholeDepth_max_m": repr(max(d for _, d in rows)) if rows else ""}
+    settled = third + fourth
+    return {
+        "keyholeDepth_max_m": repr(max(d for _, d in rows)),
+        "keyholeDepth_settled_mean_m": repr(statistics.mean(settled)),
+        "keyholeDepth_settled_fluctuation_m": repr(max(settled) - min(settled)),
+        "keyholeDeepening_m_per_s": repr((statistics.mean(fourth) - statistics.mean(third)) / (beam_on / 4)),
+    }
+
+
+def track_dispersion(dispersion, start, end):
+    """The residue at a track's end (its last row, the turn-around after it
+    included), and the most spatter bodies, the largest and fastest over it."""
+    rows = [r for r in dispersion if start <= float(r["time"]) <= end]
+    if not rows:
+        return {}
+    return {"residueFraction_end": rows[-1]["residueFraction"],
+            "spatterBodies_max": str(max(int(r["spatterBodies"]) for r in rows)),
+            "spatterMaxDiameter_m": _largest(rows, "spatterMaxDiameter_m"),
+            "spatterMaxSpeed_m_per_s": _largest(rows, "spatterMaxSpeed_m_per_s")}
+
+
 def bed_statistics(layer):
     beds = [layer.bed_metrics(replicate) for replicate in range(layer.study["raking"]["replicates"])]
     row = {"bedReplicates": len(beds)}
@@ -65,7 +141,7 @@ def layer_row(layer):
     voxelised = read_dictionary(layer.path("cfd", "constant", "voxeliseSummary"))
     volume_in, volume_out = layer.metal_volumes()
     surface = layer.surface()
-    dispersion = _csv_rows(layer.path("cfd", "postProcessing", "metalDispersion", "*", "metalDispersion.csv"))
+    dispersion, _, energy = melt_records(layer)
     particle_volume = (float(voxelised["particleVolume"]) - float(voxelised["clippedVolume"])
                        - float(voxelised["floorOverlapVolume"]))
     row = {
@@ -103,6 +179,7 @@ def layer_row(layer):
         "particlesLost": account["lost"],
     }
     row.update(bed_statistics(layer))
+    row.update(melt_figures(dispersion, energy))
     return row
 
 
@@ -110,9 +187,12 @@ def track_rows(layer):
     pool = _csv_rows(layer.path("cfd", "postProcessing", "meltPoolDimensions", "*", "tracks.csv"))
     solid = {row["track"]: row for row in
              _csv_rows(layer.path("cfd", "postProcessing", "solidificationConditions", "*", "tracks.csv"))}
+    dispersion, series, _ = melt_records(layer)
+    beam_on = layer.study["laser"]["trackLength"] / layer.study["laser"]["speed"]
     rows = []
     for track in pool:
         s = solid.get(track["track"], {})
+        start, end = float(track["startTime_s"]), float(track["endTime_s"])
         rows.append({
             "layer": layer.number, "track": track["track"],
             "depth_m": track["depth_m"], "width_m": track["width_m"], "length_m": track["length_m"],
@@ -120,6 +200,8 @@ def track_rows(layer):
             "G_mean_K_per_m": s.get("G_mean", ""), "R_mean_m_per_s": s.get("R_mean", ""),
             "coolingRate_mean_K_per_s": s.get("coolingRate_mean", ""),
             "solidificationEvents": s.get("events", ""),
+            **keyhole_figures([r for r in series if r["track"] == track["track"]], start, beam_on),
+            **track_dispersion(dispersion, start, end),
         })
     return rows
 

@@ -36,6 +36,7 @@ Foam::functionObjects::energyBalance::energyBalance
     initialMetalMass_(0),
     absorbedEnergy_(0),
     boundaryEnergy_(0),
+    heldCellMaxT_(0),
     laserPower_(0),
     boundaryHeatFlow_(0),
     enthalpy_(0),
@@ -135,6 +136,7 @@ bool Foam::functionObjects::energyBalance::execute()
             initialMetalMass_ = getProperty<scalar>("initialMetalMass");
             absorbedEnergy_ = getProperty<scalar>("absorbedEnergy");
             boundaryEnergy_ = getProperty<scalar>("boundaryEnergy");
+            heldCellMaxT_ = getProperty<scalar>("heldCellMaxT");
             forAll(lossNames_, i)
             {
                 lossEnergies_[i] = getProperty<scalar>(lossNames_[i] + "LossEnergy");
@@ -145,7 +147,7 @@ bool Foam::functionObjects::energyBalance::execute()
         (
             outputDirectory(time_, name())/"energyBalance.csv",
             "time,deltaT,laserPower_W,boundaryHeatFlow_W,absorbedEnergy_J,"
-            "boundaryEnergy_J," + lossColumns + "enthalpyChange_J,imbalance_J,"
+            "boundaryEnergy_J,heldCellMaxT_K," + lossColumns + "enthalpyChange_J,imbalance_J,"
             "relativeImbalance,metalMass_kg,relativeMetalMassChange"
         );
     }
@@ -168,8 +170,13 @@ bool Foam::functionObjects::energyBalance::execute()
                 kappa.boundaryField()[patchi]*Tp.snGrad()
                *static_cast<const scalarField&>(mesh_.magSf().boundaryField()[patchi])
             );
+            if (Tp.fixesValue())
+            {
+                heldCellMaxT_ = max(heldCellMaxT_, max(Tp.patchInternalField()()));
+            }
         }
     }
+    reduce(heldCellMaxT_, maxOp<scalar>());
 
     forAll(lossNames_, i)
     {
@@ -193,6 +200,7 @@ bool Foam::functionObjects::energyBalance::execute()
         setProperty("initialMetalMass", initialMetalMass_);
         setProperty("absorbedEnergy", absorbedEnergy_);
         setProperty("boundaryEnergy", boundaryEnergy_);
+        setProperty("heldCellMaxT", heldCellMaxT_);
         forAll(lossNames_, i)
         {
             setProperty(lossNames_[i] + "LossEnergy", lossEnergies_[i]);
@@ -225,7 +233,8 @@ bool Foam::functionObjects::energyBalance::write()
     {
         csv_()
             << time_.value() << ',' << time_.deltaTValue() << ',' << laserPower_ << ','
-            << boundaryHeatFlow_ << ',' << absorbedEnergy_ << ',' << boundaryEnergy_ << ',';
+            << boundaryHeatFlow_ << ',' << absorbedEnergy_ << ',' << boundaryEnergy_ << ','
+            << heldCellMaxT_ << ',';
         forAll(lossNames_, i)
         {
             csv_() << lossPowers_[i] << ',' << lossEnergies_[i] << ',';

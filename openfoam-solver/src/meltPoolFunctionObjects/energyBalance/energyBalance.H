@@ -17,7 +17,10 @@ Description
     + (1 - alpha) rho_g h_g(T)], h(T) the integral of Cp from 298 K, so that
     temperature-dependent heat capacities are counted as they are. The
     boundary heat flow is kappa snGrad(T) over the non-coupled patches, as
-    the temperature equation discretises it. The surface heat losses
+    the temperature equation discretises it; heldCellMaxT_K is the hottest
+    temperature so far of a cell beside a patch that holds T fixed (the
+    plate's bottom: it must stay cold for that boundary to stay out of the
+    melt). The surface heat losses
     (evaporation, radiation, convection) are those the solver applied, as it
     publishes them (surfaceHeatLosses), one column pair per loss: its power
     <name>Loss_W and the energy <name>LossEnergy_J lost so far. The relative
@@ -69,6 +72,7 @@ class energyBalance
     scalar initialMetalMass_;
     scalar absorbedEnergy_;
     scalar boundaryEnergy_;
+    scalar heldCellMaxT_;
 
     // The solver's surface heat losses: names, last powers, energies.
     wordList lossNames_;

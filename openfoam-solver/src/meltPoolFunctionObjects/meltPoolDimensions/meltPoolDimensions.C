@@ -2,6 +2,7 @@
 #include "boundBox.H"
 #include "addToRunTimeSelectionTable.H"
 #include "cyclicPolyPatch.H"
+#include "syncTools.H"
 
 namespace Foam
 {
@@ -23,13 +24,14 @@ Foam::functionObjects::meltPoolDimensions::meltPoolDimensions
     scanTrackFunctionObject(name, runTime, dict),
     referenceHeight_(0),
     ahead_(0),
+    keyholeLimit_(-GREAT),
     tracks_(path_->nTracks()),
     series_
     (
         openCsv
         (
             outputDir_/"meltPool.csv",
-            "time,track,length_m,width_m,depth_m,moltenVolume_m3,maxTemperature_K"
+            "time,track,length_m,width_m,depth_m,keyholeDepth_m,moltenVolume_m3,maxTemperature_K"
         )
     )
 {
@@ -45,6 +47,7 @@ Foam::functionObjects::meltPoolDimensions::meltPoolDimensions
             r.length = getProperty<scalar>(key + "Length");
             r.width = getProperty<scalar>(key + "Width");
             r.depth = getProperty<scalar>(key + "Depth");
+            r.keyholeDepth = getProperty<scalar>(key + "KeyholeDepth");
             r.peakTemperature = getProperty<scalar>(key + "PeakTemperature");
         }
     }
@@ -56,6 +59,7 @@ bool Foam::functionObjects::meltPoolDimensions::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     referenceHeight_ = dict.get<scalar>("referenceHeight");
     ahead_ = dict.lookupOrDefault<scalar>("ahead", 1e-4);
+    keyholeLimit_ = dict.lookupOrDefault<scalar>("keyholeLimit", -GREAT);
     return true;
 }
 
@@ -105,12 +109,55 @@ bool Foam::functionObjects::meltPoolDimensions::execute()
     };
 
     scalar minAlong = GREAT, maxAlong = -GREAT, minAcross = GREAT, maxAcross = -GREAT;
-    scalar lowest = GREAT, volume = 0;
     const vectorField& C = mesh_.C();
     const scalarField& V = mesh_.V();
+    auto molten = [&](const label celli)
+    {
+        return alpha[celli] > 0.5 && f[celli] > 0.5 && (C[celli] & along) < frontLimit;
+    };
+
+    // Gas cells beside the molten metal: the keyhole's wall and bottom.
+    boolList moltenCell(mesh_.nCells());
+    forAll(moltenCell, celli)
+    {
+        moltenCell[celli] = molten(celli);
+    }
+    boolList besideMolten(mesh_.nCells(), false);
+    const labelUList& owner = mesh_.owner();
+    const labelUList& neighbour = mesh_.neighbour();
+    forAll(neighbour, facei)
+    {
+        besideMolten[owner[facei]] = besideMolten[owner[facei]] || moltenCell[neighbour[facei]];
+        besideMolten[neighbour[facei]] = besideMolten[neighbour[facei]] || moltenCell[owner[facei]];
+    }
+    boolList moltenAcross;
+    syncTools::swapBoundaryCellList(mesh_, moltenCell, moltenAcross);
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if (pp.coupled())
+        {
+            forAll(pp, i)
+            {
+                const label celli = pp.faceCells()[i];
+                besideMolten[celli] =
+                    besideMolten[celli] || moltenAcross[pp.start() + i - mesh_.nInternalFaces()];
+            }
+        }
+    }
+
+    scalar lowest = GREAT, keyholeBottom = GREAT, volume = 0;
     forAll(C, celli)
     {
-        if (alpha[celli] > 0.5 && f[celli] > 0.5 && (C[celli] & along) < frontLimit)
+        if
+        (
+            alpha[celli] < 0.5 && besideMolten[celli] && C[celli].z() < referenceHeight_
+         && (C[celli] & along) < frontLimit
+        )
+        {
+            const boundBox cell(mesh_.points(), mesh_.cellPoints()[celli], false);
+            keyholeBottom = min(keyholeBottom, cell.min().z());
+        }
+        if (moltenCell[celli])
         {
             // The cell's own extent (graded cells are not cubes).
             const vector span(boundBox(mesh_.points(), mesh_.cellPoints()[celli], false).span());
@@ -129,13 +176,26 @@ bool Foam::functionObjects::meltPoolDimensions::execute()
     reduce(minAcross, minOp<scalar>());
     reduce(maxAcross, maxOp<scalar>());
     reduce(lowest, minOp<scalar>());
+    reduce(keyholeBottom, minOp<scalar>());
     reduce(volume, sumOp<scalar>());
 
-    const bool molten = volume > 0;
-    const scalar length = molten ? maxAlong - minAlong : 0;
-    const scalar width = molten ? maxAcross - minAcross : 0;
-    const scalar depth = molten ? max(referenceHeight_ - lowest, scalar(0)) : 0;
+    const bool anyMolten = volume > 0;
+    const scalar length = anyMolten ? maxAlong - minAlong : 0;
+    const scalar width = anyMolten ? maxAcross - minAcross : 0;
+    const scalar depth = anyMolten ? max(referenceHeight_ - lowest, scalar(0)) : 0;
+    const scalar keyholeDepth = keyholeBottom < GREAT ? referenceHeight_ - keyholeBottom : 0;
     const scalar Tmax = gMax(T.primitiveField());
+
+    if (keyholeBottom < keyholeLimit_)
+    {
+        FatalErrorInFunction
+            << type() << " " << name() << ": at t = " << t << " s (track " << track
+            << ") the keyhole reaches z = " << keyholeBottom << " m, "
+            << keyholeDepth << " m below referenceHeight " << referenceHeight_
+            << ", past keyholeLimit " << keyholeLimit_ << " m, the bottom of the uniform"
+            << " cells: deepen the uniform cells (and the plate under them) and run again"
+            << exit(FatalError);
+    }
 
     if (track > 0)
     {
@@ -148,6 +208,7 @@ bool Foam::functionObjects::meltPoolDimensions::execute()
         r.length = max(r.length, length);
         r.width = max(r.width, width);
         r.depth = max(r.depth, depth);
+        r.keyholeDepth = max(r.keyholeDepth, keyholeDepth);
         r.peakTemperature = max(r.peakTemperature, Tmax);
     }
 
@@ -155,7 +216,7 @@ bool Foam::functionObjects::meltPoolDimensions::execute()
     {
         series_()
             << t << ',' << track << ',' << length << ',' << width << ',' << depth << ','
-            << volume << ',' << Tmax << endl;
+            << keyholeDepth << ',' << volume << ',' << Tmax << endl;
     }
     return true;
 }
@@ -174,6 +235,7 @@ bool Foam::functionObjects::meltPoolDimensions::write()
             setProperty(key + "Length", r.length);
             setProperty(key + "Width", r.width);
             setProperty(key + "Depth", r.depth);
+            setProperty(key + "KeyholeDepth", r.keyholeDepth);
             setProperty(key + "PeakTemperature", r.peakTemperature);
         }
     }
@@ -184,7 +246,7 @@ bool Foam::functionObjects::meltPoolDimensions::write()
             openCsv
             (
                 outputDir_/"tracks.csv",
-                "track,startTime_s,endTime_s,length_m,width_m,depth_m,peakTemperature_K"
+                "track,startTime_s,endTime_s,length_m,width_m,depth_m,keyholeDepth_m,peakTemperature_K"
             )
         );
         forAll(tracks_, i)
@@ -193,7 +255,7 @@ bool Foam::functionObjects::meltPoolDimensions::write()
             if (r.startTime >= 0)
             {
                 os() << i + 1 << ',' << r.startTime << ',' << r.endTime << ',' << r.length << ','
-                    << r.width << ',' << r.depth << ',' << r.peakTemperature << nl;
+                    << r.width << ',' << r.depth << ',' << r.keyholeDepth << ',' << r.peakTemperature << nl;
             }
         }
     }

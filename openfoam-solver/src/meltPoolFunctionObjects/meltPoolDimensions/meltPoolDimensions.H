@@ -21,6 +21,15 @@ Description
     direction the width is measured from the beam within one period, so a
     pool that straddles the boundary is one pool.
 
+    The keyhole depth is how far the cavity the recoil opens under the beam
+    reaches below referenceHeight: the bottom of the lowest gas cell
+    (alpha < 0.5) below it that has a molten face neighbour (across
+    processor patches too), within the same `ahead` limit. Given
+    keyholeLimit [m], a keyhole whose bottom goes below that height stops
+    the run with an error: the study sets it to the bottom of its uniform
+    cells, below which the curvature and the flow are not resolved as the
+    specification asks.
+
     Writes postProcessing/<name>/<startTime>/meltPool.csv (every step) and
     tracks.csv (one row per track, rewritten at each write). The track
     records are kept with each written time (uniform/functionObjects), so
@@ -32,6 +41,7 @@ Description
             libs            ("libmeltPoolFunctionObjects.so");
             referenceHeight 0;      // [m]
             ahead           1e-4;   // [m], default 1e-4
+            keyholeLimit    -2e-4;  // [m], optional
         }
 
 \*---------------------------------------------------------------------------*/
@@ -56,6 +66,7 @@ class meltPoolDimensions
         scalar length = 0;
         scalar width = 0;
         scalar depth = 0;
+        scalar keyholeDepth = 0;
         scalar peakTemperature = 0;
         scalar startTime = -1;
         scalar endTime = -1;
@@ -63,6 +74,8 @@ class meltPoolDimensions
 
     scalar referenceHeight_;
     scalar ahead_;
+    // The lowest height a keyhole may reach, -GREAT without the entry.
+    scalar keyholeLimit_;
     List<trackRecord> tracks_;
     autoPtr<OFstream> series_;
 

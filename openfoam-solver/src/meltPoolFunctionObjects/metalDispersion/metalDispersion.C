@@ -3,6 +3,8 @@
 #include "addToRunTimeSelectionTable.H"
 #include "IOdictionary.H"
 #include "syncTools.H"
+#include "regionSplit.H"
+#include "mathematicalConstants.H"
 
 #include <limits>
 
@@ -26,13 +28,21 @@ namespace
     // iso-surface alpha = 0.5) take them.
     const Foam::scalar half = 0.5;
 
+    // A cell holds metal above this fraction: voxelised fractions are exact
+    // (an edge cell of a particle holds at least ~1e-5), MULES' round-off
+    // stays orders of magnitude below.
+    const Foam::scalar heldMetalAbove = 1e-6;
+
     const char* const header =
         "time,step,deltaT,limitedBy,"
         "gasMaxSpeed_m_per_s,gasVolume_m3,"
         "interfaceMaxSpeed_m_per_s,interfaceVolume_m3,"
         "metalMaxSpeed_m_per_s,metalVolume_m3,"
         "liquidMetalMaxSpeed_m_per_s,"
-        "detachedMetal_m3,detachedMetalChange_m3,detachedMetalChangeFraction";
+        "detachedMetal_m3,detachedMetalChange_m3,detachedMetalChangeFraction,"
+        "residue_m3,residueFraction,detachedBodies,detachedBodyVolume_m3,"
+        "spatterBodies,spatterVolume_m3,spatterMaxDiameter_m,spatterMeanDiameter_m,"
+        "spatterMaxSpeed_m_per_s,spatterSolidVolume_m3";
 }
 
 
@@ -47,7 +57,8 @@ Foam::functionObjects::metalDispersion::metalDispersion
     interval_(1),
     powderVolume_(0),
     started_(false),
-    initialDetachedMetal_(0)
+    initialDetachedMetal_(0),
+    substratePatch_("zMin")
 {
     read(dict);
 }
@@ -112,7 +123,135 @@ bool Foam::functionObjects::metalDispersion::read(const dictionary& dict)
             << exit(FatalIOError);
     }
     powderVolume_ = readPowderVolume(dict);
+    substratePatch_ = dict.getOrDefault<word>("substratePatch", "zMin");
+    if (mesh_.boundaryMesh().findPatchID(substratePatch_) < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry substratePatch " << substratePatch_ << " of " << dict.name()
+            << ": the mesh has no such patch; give the patch under the bulk metal, one of "
+            << mesh_.boundaryMesh().names() << exit(FatalIOError);
+    }
     return true;
+}
+
+
+Foam::functionObjects::metalDispersion::startState
+Foam::functionObjects::metalDispersion::readStart(const scalarField& alpha) const
+{
+    startState s;
+    s.heldMetal.setSize(alpha.size());
+    s.metalCell.setSize(alpha.size());
+    forAll(alpha, celli)
+    {
+        s.heldMetal[celli] = alpha[celli] > heldMetalAbove;
+        s.metalCell[celli] = alpha[celli] >= half;
+    }
+    return s;
+}
+
+
+void Foam::functionObjects::metalDispersion::measureBodies
+(
+    const scalarField& a,
+    const volVectorField& U,
+    const volScalarField& liquidFraction,
+    measures& m
+) const
+{
+    // Faces between a metal cell (alpha >= 0.5) and a gas cell are blocked:
+    // the regions are then the metal bodies and the gas pockets. Coupled
+    // faces take the neighbour's cell across the patch (regionSplit wants
+    // them the same on both sides).
+    const labelUList& owner = mesh_.owner();
+    const labelUList& neighbour = mesh_.neighbour();
+    boolList blocked(mesh_.nFaces(), false);
+    forAll(neighbour, facei)
+    {
+        blocked[facei] = (a[owner[facei]] >= half) != (a[neighbour[facei]] >= half);
+    }
+    scalarList neighbourAlpha;
+    syncTools::swapBoundaryCellList(mesh_, a, neighbourAlpha);
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        forAll(pp, i)
+        {
+            const label facei = pp.start() + i;
+            blocked[facei] =
+                !pp.coupled()
+             || (a[pp.faceCells()[i]] >= half)
+             != (neighbourAlpha[facei - mesh_.nInternalFaces()] >= half);
+        }
+    }
+    const regionSplit regions(mesh_, blocked);
+
+    // Per region (global numbering): its metal, whether it is metal, touches
+    // the substrate, held metal at the start, is liquid anywhere; its speed.
+    const label n = regions.nRegions();
+    scalarList volume(n, Zero), metal(n, Zero), onSubstrate(n, Zero), heldAtStart(n, Zero), liquid(n, Zero), speed(n, Zero);
+    const scalarField& V = mesh_.V().field();
+    forAll(a, celli)
+    {
+        const label r = regions[celli];
+        if (a[celli] >= half)
+        {
+            metal[r] = 1;
+            volume[r] += a[celli]*V[celli];
+            heldAtStart[r] = max(heldAtStart[r], scalar(start_.metalCell[celli]));
+            liquid[r] = max(liquid[r], scalar(liquidFraction[celli] > half));
+            speed[r] = max(speed[r], mag(U[celli]));
+        }
+    }
+    const polyPatch& substrate = mesh_.boundaryMesh()[substratePatch_];
+    for (const label celli : substrate.faceCells())
+    {
+        if (a[celli] >= half)
+        {
+            onSubstrate[regions[celli]] = 1;
+        }
+    }
+    Pstream::listCombineGather(volume, plusEqOp<scalar>());
+    for (scalarList* flags : {&metal, &onSubstrate, &heldAtStart, &liquid, &speed})
+    {
+        Pstream::listCombineGather(*flags, maxEqOp<scalar>());
+    }
+
+    m.detachedBodies = 0;
+    m.detachedBodyVolume = 0;
+    m.spatterBodies = 0;
+    m.spatterVolume = 0;
+    m.spatterMaxDiameter = 0;
+    m.spatterMeanDiameter = 0;
+    m.spatterMaxSpeed = 0;
+    m.spatterSolidVolume = 0;
+    if (Pstream::master())
+    {
+        forAll(volume, r)
+        {
+            if (metal[r] == 0 || onSubstrate[r] > 0)
+            {
+                continue;
+            }
+            ++m.detachedBodies;
+            m.detachedBodyVolume += volume[r];
+            if (heldAtStart[r] == 0)
+            {
+                const scalar d = cbrt(6*volume[r]/constant::mathematical::pi);
+                ++m.spatterBodies;
+                m.spatterVolume += volume[r];
+                m.spatterMaxDiameter = max(m.spatterMaxDiameter, d);
+                m.spatterMeanDiameter += d;
+                m.spatterMaxSpeed = max(m.spatterMaxSpeed, speed[r]);
+                if (liquid[r] == 0)
+                {
+                    m.spatterSolidVolume += volume[r];
+                }
+            }
+        }
+        if (m.spatterBodies > 0)
+        {
+            m.spatterMeanDiameter /= m.spatterBodies;
+        }
+    }
 }
 
 
@@ -159,6 +298,7 @@ Foam::functionObjects::metalDispersion::measure
     m.bandVolume = scalar(0);
     m.liquidMaxSpeed = 0;
     m.detachedMetal = 0;
+    m.residue = 0;
     forAll(a, celli)
     {
         const label band = a[celli] < gasBelow ? 0 : a[celli] > metalAbove ? 2 : 1;
@@ -172,6 +312,10 @@ Foam::functionObjects::metalDispersion::measure
         if (a[celli] < half && !attached[celli])
         {
             m.detachedMetal += a[celli]*V[celli];
+            if (!start_.heldMetal[celli])
+            {
+                m.residue += a[celli]*V[celli];
+            }
         }
     }
     for (label band = 0; band < 3; ++band)
@@ -181,6 +325,8 @@ Foam::functionObjects::metalDispersion::measure
     }
     reduce(m.liquidMaxSpeed, maxOp<scalar>());
     reduce(m.detachedMetal, sumOp<scalar>());
+    reduce(m.residue, sumOp<scalar>());
+    measureBodies(a, U, liquidFraction, m);
     return m;
 }
 
@@ -195,12 +341,15 @@ void Foam::functionObjects::metalDispersion::writeRow
 )
 {
     const scalar change = m.detachedMetal - initialDetachedMetal_;
-    const scalar fraction =
-        powderVolume_ > 0 ? change/powderVolume_ : std::numeric_limits<scalar>::quiet_NaN();
+    auto ofPowder = [this](const scalar volume)
+    {
+        return powderVolume_ > 0 ? volume/powderVolume_ : std::numeric_limits<scalar>::quiet_NaN();
+    };
 
-    Log << type() << " " << name() << ": detached metal " << m.detachedMetal
-        << " m^3, " << fraction << " of the powder since the start; max |U| gas "
-        << m.bandMaxSpeed[0] << ", liquid metal " << m.liquidMaxSpeed << " m/s" << endl;
+    Log << type() << " " << name() << ": residue " << m.residue << " m^3, "
+        << ofPowder(m.residue) << " of the powder; spatter " << m.spatterBodies << " bodies, "
+        << m.spatterVolume << " m^3; max |U| gas " << m.bandMaxSpeed[0] << ", liquid metal "
+        << m.liquidMaxSpeed << " m/s" << endl;
 
     if (Pstream::master())
     {
@@ -211,7 +360,10 @@ void Foam::functionObjects::metalDispersion::writeRow
         }
         csv_()
             << ',' << m.liquidMaxSpeed << ',' << m.detachedMetal << ',' << change
-            << ',' << fraction << endl;
+            << ',' << ofPowder(change) << ',' << m.residue << ',' << ofPowder(m.residue)
+            << ',' << m.detachedBodies << ',' << m.detachedBodyVolume << ',' << m.spatterBodies
+            << ',' << m.spatterVolume << ',' << m.spatterMaxDiameter << ',' << m.spatterMeanDiameter
+            << ',' << m.spatterMaxSpeed << ',' << m.spatterSolidVolume << endl;
     }
 }
 
@@ -229,12 +381,30 @@ bool Foam::functionObjects::metalDispersion::execute()
         if (getProperty("initialDetachedMetal", initialDetachedMetal_))
         {
             csv_ = openContinuedCsv(time_, name(), file, header);
+            // A number: a time's name would be read back as one.
+            startTime_ = time_.timeName(getProperty<scalar>("startTime"));
+            IOobject io
+            (
+                alpha.name(), startTime_, mesh_, IOobject::MUST_READ, IOobject::NO_WRITE, false
+            );
+            if (!io.typeHeaderOk<volScalarField>(true))
+            {
+                FatalErrorInFunction
+                    << type() << " " << name() << ": the run restarts at " << time_.timeName()
+                    << " from a melt that started at " << startTime_ << ", whose "
+                    << io.objectPath() << " is missing: the residue is counted in the cells"
+                    << " that held no metal then. Restore that time directory, or start the"
+                    << " melt again" << exit(FatalError);
+            }
+            start_ = readStart(volScalarField(io, mesh_).primitiveField());
         }
         else
         {
             // The first run: its first row is the start, the fields before
             // the first step.
             csv_ = openCsv(outputDirectory(time_, name())/file, header);
+            start_ = readStart(alpha.oldTime().primitiveField());
+            startTime_ = time_.timeName(time_.startTime().value());
             const measures start(measure(alpha.oldTime(), U.oldTime(), f.oldTime()));
             initialDetachedMetal_ = start.detachedMetal;
             writeRow(time_.startTime().value(), time_.startTimeIndex(), 0, "-", start);
@@ -257,6 +427,7 @@ bool Foam::functionObjects::metalDispersion::execute()
     if (time_.writeTime())
     {
         setProperty("initialDetachedMetal", initialDetachedMetal_);
+        setProperty("startTime", readScalar(startTime_));
     }
     return true;
 }

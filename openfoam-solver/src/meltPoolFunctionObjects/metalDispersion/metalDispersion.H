@@ -24,12 +24,27 @@ Description
     - detachedMetal_m3: the metal sum(alpha V) of the cells with
       alpha < 0.5 that have no face neighbour with alpha > 0.5 (across
       processor and cyclic patches too): metal fraction away from any
-      surface, which the fog is; the diffuse layer of a surface touches a
-      cell above one half and is not counted;
-    - detachedMetalChange_m3 since the start (the first time the function
-      object ran in this case: its first row, from the fields before the
-      first step; kept across restarts), and that change as a fraction of
-      the powder volume (detachedMetalChangeFraction).
+      surface; the diffuse layer of a surface touches a cell above one half
+      and is not counted;
+    - residue_m3 and residueFraction: the part of it in cells that held no
+      metal at the start (alpha <= 1e-6 there): sub-cell metal the melt put
+      where there was none, as a fraction of the powder volume. A powder
+      particle's edge cells are detached from the start and not counted,
+      so a particle that melts into the pool does not offset new residue
+      (the net change of the detached metal, which the columns
+      detachedMetalChange_m3 and detachedMetalChangeFraction keep, does);
+    - the metal bodies: the connected regions of cells with alpha >= 0.5
+      (through faces, across processor and cyclic patches: regionSplit).
+      The bulk is every body that touches the patch `substratePatch`; the
+      others are detached bodies (detachedBodies, detachedBodyVolume_m3,
+      their metal sum(alpha V)); of these, spatter is each body none of
+      whose cells held alpha >= 0.5 at the start: metal the melt threw out
+      and that holds together over at least a cell (a powder particle that
+      never touched the bulk is detached but not spatter). Per row: the
+      spatter bodies' count, metal volume, largest and mean equivalent
+      diameter (6 V / pi)^(1/3), largest |U|, and the metal of the spatter
+      bodies that are all solid (liquidFraction <= 0.5: thrown out and
+      frozen where it landed, on the bed or the lid).
 
     The powder volume is the entry powderVolume [m^3] when given, else the
     particles' volume inside the window from constant/voxeliseSummary,
@@ -47,7 +62,11 @@ Description
             libs        ("libmeltPoolFunctionObjects.so");
             interval    10;         // time steps between rows, default 1
             powderVolume 2.4e-11;   // [m^3], default: constant/voxeliseSummary
+            substratePatch zMin;    // the patch under the bulk metal, default zMin
         }
+
+    A restarted run takes the start's fields from the time directory the
+    first run started at (kept with each written time as startTime).
 
 \*---------------------------------------------------------------------------*/
 
@@ -74,6 +93,22 @@ class metalDispersion
         FixedList<scalar, 3> bandVolume;
         scalar liquidMaxSpeed;
         scalar detachedMetal;
+        scalar residue;
+        label detachedBodies;
+        scalar detachedBodyVolume;
+        label spatterBodies;
+        scalar spatterVolume;
+        scalar spatterMaxDiameter;
+        scalar spatterMeanDiameter;
+        scalar spatterMaxSpeed;
+        scalar spatterSolidVolume;
+    };
+
+    // What each cell held at the start of the melt.
+    struct startState
+    {
+        boolList heldMetal;     // alpha > 1e-6
+        boolList metalCell;     // alpha >= 0.5
     };
 
     label interval_;
@@ -81,9 +116,24 @@ class metalDispersion
     autoPtr<OFstream> csv_;
     bool started_;
     scalar initialDetachedMetal_;
+    word substratePatch_;
+    // The time the melt started at, and what its cells held then.
+    word startTime_;
+    startState start_;
 
     // The powder volume: the entry, or from constant/voxeliseSummary.
     scalar readPowderVolume(const dictionary& dict) const;
+
+    startState readStart(const scalarField& alpha) const;
+
+    // The metal bodies' figures of m (all but the bands and the residue).
+    void measureBodies
+    (
+        const scalarField& a,
+        const volVectorField& U,
+        const volScalarField& liquidFraction,
+        measures& m
+    ) const;
 
     measures measure
     (
