@@ -192,8 +192,11 @@ void runVoxelise(const CLI::App& verb, const VoxeliseOptions& options, std::ostr
     const std::array<bool, 3> periodic = parsePeriodic(options.periodic, verb);
     if (!options.uniformBand.empty() && !(options.uniformBand[0] < options.uniformBand[1]))
         usageError(verb, "--uniform-band takes ZLO ZHI with ZLO < ZHI");
-    const std::optional<PreviousCase> below
+    std::optional<PreviousCase> below
         = solidBelow ? std::optional<PreviousCase>(readPreviousCase(*solidBelow, b, cellSize, periodic)) : std::nullopt;
+    // The layer below passes on its solid and the spatter on it, not the
+    // residue its melt left in the gas (reported: the mass account).
+    const double droppedBelow = below ? dropDetachedMetal(below->grid, below->alpha) : 0.0;
     const DumpSnapshot snapshot = readLastSnapshot(dumpFile);
     const std::optional<ZGrading> grading = zGrading(options, snapshot.particles, periodic, below);
     const CartesianGrid grid({b[0], b[2], b[4]}, {b[1], b[3], b[5]}, cellSize, periodic,
@@ -237,6 +240,7 @@ void runVoxelise(const CLI::App& verb, const VoxeliseOptions& options, std::ostr
         {"overlapExcessVolume", formatNumber(report.overlapExcessVolume)},
         {"floorVolume", formatNumber(report.floorVolume)},
         {"solidBelowVolume", formatNumber(report.solidBelowVolume)},
+        {"detachedBelowVolume", formatNumber(droppedBelow)},
         {"metalVolume", formatNumber(report.metalVolume)},
     };
     std::vector<std::pair<std::string, std::string>> summaryFile = summary;

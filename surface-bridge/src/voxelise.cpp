@@ -4,6 +4,7 @@
 #include "surface_bridge/sphere_box_volume.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -217,6 +218,54 @@ void addSolidBelow(MetalFraction& metal, const CartesianGrid& grid, const Cartes
             }
         }
     }
+}
+
+double dropDetachedMetal(const CartesianGrid& grid, std::vector<double>& alpha)
+{
+    if (alpha.size() != static_cast<std::size_t>(grid.cellCount()))
+        throw InputError("the metal fraction has " + std::to_string(alpha.size()) + " cells, not the "
+                         + std::to_string(grid.cellCount()) + " of its grid");
+    const std::array<std::int64_t, 3> n{grid.cells(0), grid.cells(1), grid.cells(2)};
+    // Decided on the field as it is, then applied: a removal must not detach
+    // a neighbour.
+    std::vector<std::int64_t> detached;
+    for (std::int64_t k = 0; k < n[2]; ++k)
+        for (std::int64_t j = 0; j < n[1]; ++j)
+            for (std::int64_t i = 0; i < n[0]; ++i)
+            {
+                const std::int64_t cell = grid.cellIndex(i, j, k);
+                if (alpha[cell] <= 0.0 || alpha[cell] >= 0.5)
+                    continue;
+                bool attached = false;
+                const std::array<std::int64_t, 3> at{i, j, k};
+                for (int axis = 0; axis < 3 && !attached; ++axis)
+                    for (const std::int64_t step : {-1, 1})
+                    {
+                        std::array<std::int64_t, 3> next = at;
+                        next[axis] += step;
+                        if (next[axis] < 0 || next[axis] >= n[axis])
+                        {
+                            if (!grid.periodic(axis))
+                                continue;
+                            next[axis] = (next[axis] + n[axis]) % n[axis];
+                        }
+                        if (alpha[grid.cellIndex(next[0], next[1], next[2])] > 0.5)
+                        {
+                            attached = true;
+                            break;
+                        }
+                    }
+                if (!attached)
+                    detached.push_back(cell);
+            }
+    const auto layerCells = n[0] * n[1];
+    double removed = 0.0;
+    for (const std::int64_t cell : detached)
+    {
+        removed += alpha[cell] * grid.cellVolume(cell / layerCells);
+        alpha[cell] = 0.0;
+    }
+    return removed;
 }
 
 std::optional<std::pair<double, double>> mixedExtent(const CartesianGrid& grid, const std::vector<double>& alpha,

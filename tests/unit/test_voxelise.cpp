@@ -168,6 +168,40 @@ TEST(Voxelise, SolidBelowAddsCellForCellAndCapsAtOne)
     EXPECT_THROW(addSolidBelow(metal, grid, shifted, solid), InputError);
 }
 
+TEST(Voxelise, DropDetachedMetalRemovesOnlyMetalAwayFromEverySurface)
+{
+    // 30 x 20 x 20 cells of 10 um, periodic in y; counted cell by cell.
+    const CartesianGrid grid = window();
+    std::vector<double> alpha(grid.cellCount(), 0.0);
+    auto at = [&](std::int64_t i, std::int64_t j, std::int64_t k) -> double& { return alpha[grid.cellIndex(i, j, k)]; };
+    for (std::int64_t j = 0; j < 20; ++j)
+        for (std::int64_t i = 0; i < 30; ++i)
+        {
+            at(i, j, 0) = 1.0;      // the solid
+            at(i, j, 1) = 0.3;      // its diffuse surface: attached
+        }
+    at(10, 10, 8) = 1.0;            // a resolved droplet, kept
+    at(11, 10, 8) = 0.2;            // its edge, attached
+    at(5, 0, 8) = 1.0;              // a droplet at y's first cell...
+    at(5, 19, 8) = 0.4;             // ...and its edge across the periodic boundary
+    at(20, 5, 10) = 0.1;            // residue: no neighbour above one half
+    at(21, 5, 10) = 0.45;           // residue beside residue
+    at(0, 5, 15) = 0.05;            // residue at the x boundary (not periodic)
+    const double cell = grid.cellVolume(0);
+    const double before = std::accumulate(alpha.begin(), alpha.end(), 0.0) * cell;
+    const double removed = dropDetachedMetal(grid, alpha);
+    EXPECT_NEAR(removed / cell, 0.1 + 0.45 + 0.05, 1e-12);
+    EXPECT_NEAR(std::accumulate(alpha.begin(), alpha.end(), 0.0) * cell + removed, before, 1e-12 * before);
+    EXPECT_DOUBLE_EQ(at(20, 5, 10), 0.0);
+    EXPECT_DOUBLE_EQ(at(21, 5, 10), 0.0);
+    EXPECT_DOUBLE_EQ(at(0, 5, 15), 0.0);
+    EXPECT_DOUBLE_EQ(at(11, 10, 8), 0.2);
+    EXPECT_DOUBLE_EQ(at(5, 19, 8), 0.4);
+    EXPECT_DOUBLE_EQ(at(7, 7, 1), 0.3);
+    std::vector<double> tooFew(3, 0.0);
+    EXPECT_THROW(dropDetachedMetal(grid, tooFew), InputError);
+}
+
 namespace {
 
 // The default study's layer 1 along z: a 0.3 mm plate below the floor at 0,

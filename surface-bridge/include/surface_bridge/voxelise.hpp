@@ -53,6 +53,14 @@ MetalFraction voxelise(const std::vector<Particle>& particles, const CartesianGr
 void addSolidBelow(MetalFraction& metal, const CartesianGrid& grid, const CartesianGrid& below,
                    const std::vector<double>& solidFraction);
 
+// Removes the metal a melt left away from every metal surface: sets to 0
+// each cell with alpha < 0.5 that has no face neighbour (across periodic
+// boundaries too) with alpha > 0.5, the detached metal of the solver's
+// metalDispersion (sub-cell residue in the gas, not resolved spatter, whose
+// bodies of cells above one half are kept, with their diffuse edges).
+// Returns the metal volume removed.
+double dropDetachedMetal(const CartesianGrid& grid, std::vector<double>& alpha);
+
 // The z range (bottom of the lowest, top of the highest horizontal layer of
 // the grid) of the cells whose alpha lies strictly between pureTolerance and
 // 1 - pureTolerance; none if every cell is pure.
