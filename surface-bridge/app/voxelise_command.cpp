@@ -99,7 +99,8 @@ std::string boundsEntry(const std::vector<double>& bounds)
 struct PreviousCase
 {
     CartesianGrid grid;
-    std::vector<double> alpha;
+    std::vector<double> alpha;          // at its last time: the melt's end
+    std::vector<double> start;          // at 0: what the melt started from
 };
 
 PreviousCase readPreviousCase(const std::filesystem::path& previousCase, const std::vector<double>& bounds,
@@ -121,9 +122,10 @@ PreviousCase readPreviousCase(const std::filesystem::path& previousCase, const s
                          + boundsEntry(bounds) + ", cell size " + formatNumber(cellSize)
                          + "): --solid-below needs the same x, y bounds, cell size and bottom");
     CartesianGrid grid = previous.grid(periodic);
-    std::vector<double> alpha = readScalarInternalField(latestTimeDirectory(previousCase) / "alpha.metal",
-                                                        static_cast<std::size_t>(grid.cellCount()));
-    return {std::move(grid), std::move(alpha)};
+    const auto cells = static_cast<std::size_t>(grid.cellCount());
+    std::vector<double> alpha = readScalarInternalField(latestTimeDirectory(previousCase) / "alpha.metal", cells);
+    std::vector<double> start = readScalarInternalField(previousCase / "0" / "alpha.metal", cells);
+    return {std::move(grid), std::move(alpha), std::move(start)};
 }
 
 // The highest top of a particle in the window (across a periodic
@@ -194,9 +196,10 @@ void runVoxelise(const CLI::App& verb, const VoxeliseOptions& options, std::ostr
         usageError(verb, "--uniform-band takes ZLO ZHI with ZLO < ZHI");
     std::optional<PreviousCase> below
         = solidBelow ? std::optional<PreviousCase>(readPreviousCase(*solidBelow, b, cellSize, periodic)) : std::nullopt;
-    // The layer below passes on its solid and the spatter on it, not the
-    // residue its melt left in the gas (reported: the mass account).
-    const double droppedBelow = below ? dropDetachedMetal(below->grid, below->alpha) : 0.0;
+    // The layer below passes on its solid, its powder and the spatter on
+    // it, not the residue its melt left in the gas (reported: the mass
+    // account).
+    const double residueBelow = below ? dropResidue(below->grid, below->alpha, below->start) : 0.0;
     const DumpSnapshot snapshot = readLastSnapshot(dumpFile);
     const std::optional<ZGrading> grading = zGrading(options, snapshot.particles, periodic, below);
     const CartesianGrid grid({b[0], b[2], b[4]}, {b[1], b[3], b[5]}, cellSize, periodic,
@@ -240,7 +243,7 @@ void runVoxelise(const CLI::App& verb, const VoxeliseOptions& options, std::ostr
         {"overlapExcessVolume", formatNumber(report.overlapExcessVolume)},
         {"floorVolume", formatNumber(report.floorVolume)},
         {"solidBelowVolume", formatNumber(report.solidBelowVolume)},
-        {"detachedBelowVolume", formatNumber(droppedBelow)},
+        {"residueBelowVolume", formatNumber(residueBelow)},
         {"metalVolume", formatNumber(report.metalVolume)},
     };
     std::vector<std::pair<std::string, std::string>> summaryFile = summary;

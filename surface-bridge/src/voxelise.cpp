@@ -220,11 +220,12 @@ void addSolidBelow(MetalFraction& metal, const CartesianGrid& grid, const Cartes
     }
 }
 
-double dropDetachedMetal(const CartesianGrid& grid, std::vector<double>& alpha)
+double dropResidue(const CartesianGrid& grid, std::vector<double>& alpha, const std::vector<double>& start)
 {
-    if (alpha.size() != static_cast<std::size_t>(grid.cellCount()))
-        throw InputError("the metal fraction has " + std::to_string(alpha.size()) + " cells, not the "
-                         + std::to_string(grid.cellCount()) + " of its grid");
+    if (alpha.size() != static_cast<std::size_t>(grid.cellCount()) || start.size() != alpha.size())
+        throw InputError("the metal fractions have " + std::to_string(alpha.size()) + " and "
+                         + std::to_string(start.size()) + " cells, not the " + std::to_string(grid.cellCount())
+                         + " of their grid");
     const std::array<std::int64_t, 3> n{grid.cells(0), grid.cells(1), grid.cells(2)};
     // Decided on the field as it is, then applied: a removal must not detach
     // a neighbour.
@@ -234,7 +235,7 @@ double dropDetachedMetal(const CartesianGrid& grid, std::vector<double>& alpha)
             for (std::int64_t i = 0; i < n[0]; ++i)
             {
                 const std::int64_t cell = grid.cellIndex(i, j, k);
-                if (alpha[cell] <= 0.0 || alpha[cell] >= 0.5)
+                if (alpha[cell] <= 0.0 || alpha[cell] >= 0.5 || start[cell] > 1e-6)
                     continue;
                 bool attached = false;
                 const std::array<std::int64_t, 3> at{i, j, k};

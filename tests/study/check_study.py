@@ -11,8 +11,9 @@
    1 % (the bridge removes metal where a particle overlaps the solid below
    and reports it; more than 1 % would mean particles sunk into the floor).
 3. The solid below layer k is what layer k-1 left: its volume plus the
-   detached metal the bridge did not pass on (the residue in the gas,
-   detachedBelowVolume) equals the integral of layer k-1's final
+   residue the bridge did not pass on (metal away from every surface in
+   cells that held none at the start of layer k-1's melt,
+   residueBelowVolume) equals the integral of layer k-1's final
    alpha.metal (1e-6: the same field summed by the bridge and by OpenFOAM,
    clamped to [0, 1]).
 4. The melt conserves metal: final against initial integral within 0.5 %.
@@ -151,9 +152,9 @@ def main(study, layers):
         check("layer %d: initial alpha integral vs particles + solid below" % k,
               float(row["metalVolumeIn_m3"]), particles + below, 1e-2)
         if previous is not None:
-            # the layer below's detached metal (its residue) is not passed on
-            check("layer %d: solid below + detached metal dropped vs layer %d final alpha integral" % (k, k - 1),
-                  float(row["solidBelowVolume_m3"]) + float(row["detachedBelowVolume_m3"]),
+            # the residue of the layer below is not passed on
+            check("layer %d: solid below + residue dropped vs layer %d final alpha integral" % (k, k - 1),
+                  float(row["solidBelowVolume_m3"]) + float(row["residueBelowVolume_m3"]),
                   float(previous["metalVolumeOut_m3"]), 1e-6)
             floor = open(os.path.join(layer, "floor.stl"), "rb").read()
             surface = open(os.path.join(study, "layer-%02d" % (k - 1), "sample", "floor.stl"), "rb").read()

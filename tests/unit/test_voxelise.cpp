@@ -168,7 +168,7 @@ TEST(Voxelise, SolidBelowAddsCellForCellAndCapsAtOne)
     EXPECT_THROW(addSolidBelow(metal, grid, shifted, solid), InputError);
 }
 
-TEST(Voxelise, DropDetachedMetalRemovesOnlyMetalAwayFromEverySurface)
+TEST(Voxelise, DropResidueRemovesOnlyNewMetalAwayFromEverySurface)
 {
     // 30 x 20 x 20 cells of 10 um, periodic in y; counted cell by cell.
     const CartesianGrid grid = window();
@@ -180,6 +180,9 @@ TEST(Voxelise, DropDetachedMetalRemovesOnlyMetalAwayFromEverySurface)
             at(i, j, 0) = 1.0;      // the solid
             at(i, j, 1) = 0.3;      // its diffuse surface: attached
         }
+    at(25, 15, 3) = 0.35;           // a powder particle too small for a cell above one half...
+    at(26, 15, 3) = 0.2;
+    std::vector<double> start = alpha;   // ...there from the start: kept
     at(10, 10, 8) = 1.0;            // a resolved droplet, kept
     at(11, 10, 8) = 0.2;            // its edge, attached
     at(5, 0, 8) = 1.0;              // a droplet at y's first cell...
@@ -189,7 +192,7 @@ TEST(Voxelise, DropDetachedMetalRemovesOnlyMetalAwayFromEverySurface)
     at(0, 5, 15) = 0.05;            // residue at the x boundary (not periodic)
     const double cell = grid.cellVolume(0);
     const double before = std::accumulate(alpha.begin(), alpha.end(), 0.0) * cell;
-    const double removed = dropDetachedMetal(grid, alpha);
+    const double removed = dropResidue(grid, alpha, start);
     EXPECT_NEAR(removed / cell, 0.1 + 0.45 + 0.05, 1e-12);
     EXPECT_NEAR(std::accumulate(alpha.begin(), alpha.end(), 0.0) * cell + removed, before, 1e-12 * before);
     EXPECT_DOUBLE_EQ(at(20, 5, 10), 0.0);
@@ -198,8 +201,11 @@ TEST(Voxelise, DropDetachedMetalRemovesOnlyMetalAwayFromEverySurface)
     EXPECT_DOUBLE_EQ(at(11, 10, 8), 0.2);
     EXPECT_DOUBLE_EQ(at(5, 19, 8), 0.4);
     EXPECT_DOUBLE_EQ(at(7, 7, 1), 0.3);
+    EXPECT_DOUBLE_EQ(at(25, 15, 3), 0.35);
+    EXPECT_DOUBLE_EQ(at(26, 15, 3), 0.2);
     std::vector<double> tooFew(3, 0.0);
-    EXPECT_THROW(dropDetachedMetal(grid, tooFew), InputError);
+    EXPECT_THROW(dropResidue(grid, tooFew, tooFew), InputError);
+    EXPECT_THROW(dropResidue(grid, alpha, tooFew), InputError);
 }
 
 namespace {

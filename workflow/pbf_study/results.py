@@ -17,7 +17,7 @@ LAYER_COLUMNS = [
     "meanBedHeight_m", "meanFloorHeight_m", "effectiveGap_m",
     "bedReplicates", "coverage_mean", "coverage_std", "packingFraction_mean", "packingFraction_std",
     "meanBedHeight_mean_m", "meanBedHeight_std_m",
-    "voxelisedParticleVolume_m3", "solidBelowVolume_m3", "detachedBelowVolume_m3", "metalVolumeIn_m3", "metalVolumeOut_m3",
+    "voxelisedParticleVolume_m3", "solidBelowVolume_m3", "residueBelowVolume_m3", "metalVolumeIn_m3", "metalVolumeOut_m3",
     "sampledMetalVolume_m3", "sampledSolidVolume_m3", "meanSurfaceHeight_m", "Sa_m", "Sq_m", "Sz_m",
     "detachedMetalCreatedFraction", "residue_m3", "residueFraction",
     "spatterBodies", "spatterVolume_m3", "spatterSolidVolume_m3", "spatterMaxDiameter_m", "spatterMaxSpeed_m_per_s",
@@ -157,7 +157,7 @@ def layer_row(layer):
         "voxelisedParticleVolume_m3": particle_volume,
         "solidBelowVolume_m3": voxelised.get("solidBelowVolume", "0"),
         # the layer below's residue, not passed on (surface-bridge voxelise)
-        "detachedBelowVolume_m3": voxelised.get("detachedBelowVolume", "0"),
+        "residueBelowVolume_m3": voxelised.get("residueBelowVolume", "0"),
         "metalVolumeIn_m3": volume_in,
         "metalVolumeOut_m3": volume_out,
         "sampledMetalVolume_m3": surface["metalVolume"],

@@ -53,13 +53,15 @@ MetalFraction voxelise(const std::vector<Particle>& particles, const CartesianGr
 void addSolidBelow(MetalFraction& metal, const CartesianGrid& grid, const CartesianGrid& below,
                    const std::vector<double>& solidFraction);
 
-// Removes the metal a melt left away from every metal surface: sets to 0
-// each cell with alpha < 0.5 that has no face neighbour (across periodic
-// boundaries too) with alpha > 0.5, the detached metal of the solver's
-// metalDispersion (sub-cell residue in the gas, not resolved spatter, whose
-// bodies of cells above one half are kept, with their diffuse edges).
-// Returns the metal volume removed.
-double dropDetachedMetal(const CartesianGrid& grid, std::vector<double>& alpha);
+// Removes the residue a melt left in the gas: sets to 0 each cell with
+// alpha < 0.5 that has no face neighbour (across periodic boundaries too)
+// with alpha > 0.5 and held no metal (at most 1e-6) in `start`, the field
+// the melt started from; the solver's metalDispersion counts the same
+// cells. Resolved bodies (cells above one half, with their diffuse edges)
+// are kept, and so are powder particles too small for a cell above one
+// half, which held their metal from the start. Returns the metal volume
+// removed.
+double dropResidue(const CartesianGrid& grid, std::vector<double>& alpha, const std::vector<double>& start);
 
 // The z range (bottom of the lowest, top of the highest horizontal layer of
 // the grid) of the cells whose alpha lies strictly between pureTolerance and
