@@ -140,6 +140,15 @@ fresh missing-vaporisation laser-track
 foamDictionary -entry metal/latentHeatVaporisation -remove "$work/missing-vaporisation/constant/transportProperties" > /dev/null
 expect_fatal missing-vaporisation "Entry 'latentHeatVaporisation' not found"
 
+# A keyhole below the bottom of the uniform cells: the study sets
+# keyholeLimit there. Here the limit lies above the plate's surface, under
+# a referenceHeight above it, so the first gas cell over the molten surface
+# is a cavity past the limit.
+fresh keyhole-limit laser-track
+foamDictionary -entry functions/meltPoolDimensions/referenceHeight -set 2e-5 "$work/keyhole-limit/system/controlDict" > /dev/null
+foamDictionary -entry functions/meltPoolDimensions/keyholeLimit -set 1e-5 "$work/keyhole-limit/system/controlDict" > /dev/null
+expect_fatal keyhole-limit "the keyhole reaches z = .* m below referenceHeight 2e-05, past keyholeLimit 1e-05 m"
+
 # A run whose temperature runs away: stops at the first bad step, and the
 # last time on disk is a good one.
 fresh diverging laser-track

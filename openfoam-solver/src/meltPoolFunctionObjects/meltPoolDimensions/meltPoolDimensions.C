@@ -2,7 +2,6 @@
 #include "boundBox.H"
 #include "addToRunTimeSelectionTable.H"
 #include "cyclicPolyPatch.H"
-#include "syncTools.H"
 
 namespace Foam
 {
@@ -111,39 +110,13 @@ bool Foam::functionObjects::meltPoolDimensions::execute()
     scalar minAlong = GREAT, maxAlong = -GREAT, minAcross = GREAT, maxAcross = -GREAT;
     const vectorField& C = mesh_.C();
     const scalarField& V = mesh_.V();
-    auto molten = [&](const label celli)
-    {
-        return alpha[celli] > 0.5 && f[celli] > 0.5 && (C[celli] & along) < frontLimit;
-    };
-
-    // Gas cells beside the molten metal: the keyhole's wall and bottom.
     boolList moltenCell(mesh_.nCells());
     forAll(moltenCell, celli)
     {
-        moltenCell[celli] = molten(celli);
+        moltenCell[celli] = alpha[celli] > 0.5 && f[celli] > 0.5 && (C[celli] & along) < frontLimit;
     }
-    boolList besideMolten(mesh_.nCells(), false);
-    const labelUList& owner = mesh_.owner();
-    const labelUList& neighbour = mesh_.neighbour();
-    forAll(neighbour, facei)
-    {
-        besideMolten[owner[facei]] = besideMolten[owner[facei]] || moltenCell[neighbour[facei]];
-        besideMolten[neighbour[facei]] = besideMolten[neighbour[facei]] || moltenCell[owner[facei]];
-    }
-    boolList moltenAcross;
-    syncTools::swapBoundaryCellList(mesh_, moltenCell, moltenAcross);
-    for (const polyPatch& pp : mesh_.boundaryMesh())
-    {
-        if (pp.coupled())
-        {
-            forAll(pp, i)
-            {
-                const label celli = pp.faceCells()[i];
-                besideMolten[celli] =
-                    besideMolten[celli] || moltenAcross[pp.start() + i - mesh_.nInternalFaces()];
-            }
-        }
-    }
+    // Gas cells beside the molten metal: the keyhole's wall and bottom.
+    const boolList besideMolten(besideSet(mesh_, moltenCell));
 
     scalar lowest = GREAT, keyholeBottom = GREAT, volume = 0;
     forAll(C, celli)

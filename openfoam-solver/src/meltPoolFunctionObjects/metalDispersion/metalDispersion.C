@@ -28,9 +28,9 @@ namespace
     // iso-surface alpha = 0.5) take them.
     const Foam::scalar half = 0.5;
 
-    // A cell holds metal above this fraction: voxelised fractions are exact
-    // (an edge cell of a particle holds at least ~1e-5), MULES' round-off
-    // stays orders of magnitude below.
+    // A cell holds metal above this fraction: above the round-off MULES
+    // leaves in the gas (1e-8 and below; the bridge clamps it the same way),
+    // below what a particle's edge puts into all but a sliver of a cell.
     const Foam::scalar heldMetalAbove = 1e-6;
 
     const char* const header =
@@ -266,32 +266,13 @@ Foam::functionObjects::metalDispersion::measure
     const scalarField& a = alpha.primitiveField();
     const scalarField& V = mesh_.V().field();
 
-    // A cell is attached when a face neighbour is metal: on this processor
-    // through the internal faces, across processor and cyclic patches
-    // through the neighbours' values swapped there.
-    boolList attached(mesh_.nCells(), false);
-    const labelUList& owner = mesh_.owner();
-    const labelUList& neighbour = mesh_.neighbour();
-    forAll(neighbour, facei)
+    // A cell is attached when a face neighbour is metal.
+    boolList metal(a.size());
+    forAll(a, celli)
     {
-        attached[owner[facei]] = attached[owner[facei]] || a[neighbour[facei]] > half;
-        attached[neighbour[facei]] = attached[neighbour[facei]] || a[owner[facei]] > half;
+        metal[celli] = a[celli] > half;
     }
-    scalarList neighbourAlpha;
-    syncTools::swapBoundaryCellList(mesh_, a, neighbourAlpha);
-    for (const polyPatch& pp : mesh_.boundaryMesh())
-    {
-        if (pp.coupled())
-        {
-            forAll(pp, i)
-            {
-                const label celli = pp.faceCells()[i];
-                attached[celli] =
-                    attached[celli]
-                 || neighbourAlpha[pp.start() + i - mesh_.nInternalFaces()] > half;
-            }
-        }
-    }
+    const boolList attached(besideSet(mesh_, metal));
 
     measures m;
     m.bandMaxSpeed = scalar(0);

@@ -47,6 +47,12 @@ autoPtr<OFstream> openContinuedCsv
 );
 
 
+// The cells that have a face neighbour in `set` (one flag per cell), on
+// this processor through the internal faces and across processor and cyclic
+// patches through the neighbours' flags swapped there.
+boolList besideSet(const fvMesh& mesh, const boolList& set);
+
+
 class scanTrackFunctionObject
 :
     public fvMeshFunctionObject
