@@ -342,13 +342,13 @@ class Layer:
             with open(log, errors="replace") as file:
                 reached = [line.strip() for line in file if "the keyhole reaches" in line]
             if reached:
-                raise StageError(
-                    "layer %d's keyhole left the uniform cells (log: %s):\n  %s\nIn system/studyDict deepen "
-                    "mesh/grading/belowFloor (the uniform cells under the floor, now %g m) and domain/substrate "
-                    "(the plate, now %g m) and run ./Allrun again: the finished layers are kept and this "
-                    "melt starts afresh" % (self.number, log, reached[0],
-                                            self.geometry.platform(self.number) - self.keyhole_limit(),
-                                            -self.geometry.bottom))
+                g = self.geometry
+                entries = ("domain/substrate (the plate, now %g m)" % -g.bottom if g.grading is None else
+                           "mesh/grading/belowFloor (the uniform cells under the floor, now %g m) and "
+                           "domain/substrate (the plate, now %g m)" % (g.grading["belowFloor"], -g.bottom))
+                raise StageError("layer %d's keyhole left the uniform cells (log: %s):\n  %s\nIn system/studyDict "
+                                 "deepen %s and run ./Allrun again: the finished layers are kept and this melt "
+                                 "starts afresh" % (self.number, log, reached[0], entries))
             raise
         if ranks > 1:
             run(["reconstructPar", "-case", tmp], os.path.join(tmp, "log.reconstructPar"))
