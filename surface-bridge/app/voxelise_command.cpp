@@ -124,7 +124,11 @@ PreviousCase readPreviousCase(const std::filesystem::path& previousCase, const s
     CartesianGrid grid = previous.grid(periodic);
     const auto cells = static_cast<std::size_t>(grid.cellCount());
     std::vector<double> alpha = readScalarInternalField(latestTimeDirectory(previousCase) / "alpha.metal", cells);
-    std::vector<double> start = readScalarInternalField(previousCase / "0" / "alpha.metal", cells);
+    const std::filesystem::path startFile = previousCase / "0" / "alpha.metal";
+    if (!std::filesystem::exists(startFile))
+        throw InputError("'" + startFile.string() + "' is missing: --solid-below needs the field the previous "
+                         "layer's melt started from, to tell the residue its melt left from its powder");
+    std::vector<double> start = readScalarInternalField(startFile, cells);
     return {std::move(grid), std::move(alpha), std::move(start)};
 }
 

@@ -156,6 +156,9 @@ PY
 
 # The bridge's own use: voxelise --solid-below reads the binary alpha.metal
 # of the latest time and writes it into the new case's 0/alpha.metal (ascii).
+# It also reads what the melt started from (0/), to drop the residue the
+# melt left: here the same field, so nothing is dropped.
+cp -r case/0.001 case/0
 printf 'bounds (0 4e-5 0 3e-5 0 2e-5);\ncellSize 1e-05;\n' > case/constant/voxeliseSummary
 printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n0\nITEM: BOX BOUNDS pp pp pp\n0 4e-5\n0 3e-5\n0 2e-5\nITEM: ATOMS id type x y z radius\n' > empty.dump
 "$bridge" voxelise --dump empty.dump --out next --bounds 0 4e-5 0 3e-5 0 4e-5 --cell-size 1e-5 \

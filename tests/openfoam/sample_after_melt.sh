@@ -2,12 +2,14 @@
 # surface-bridge sample on what meltPoolFoam really writes: 25 particles
 # over a plate (0.3 x 0.2 mm, 10 um cells) voxelised, set up with the
 # settings of cases/single-layer-melt (its constant/ and system/: the
-# study's material, 360 W, binary output) and melted by one 0.2 mm track,
-# then cooled until all metal is solid (the template's stopWhenSolid; a
-# droplet thrown off the pool can stay liquid in the argon for a
-# millisecond: with the template's maxGasCo 1 the metal was solid at 2.33
-# ms, with 2 at 2.98 ms; endTime 4 ms is the longest), about 40 s on one
-# core. Checks:
+# study's material, 360 W, binary output, the surface heat losses but no
+# surface forces, for speed) and melted by one 0.2 mm track, then cooled
+# until all metal is solid (the template's stopWhenSolid; a droplet thrown
+# off the pool can stay liquid in the argon for a millisecond: the metal
+# was solid at 1.58 ms; endTime 4 ms is the longest), about 20 s on one
+# core. Without the losses as well (before), and with the template's
+# interface compression icAlpha 1, the melt reached 11,500 K and the
+# momentum solver's floating-point trap stopped it at 0.67 ms. Checks:
 #   1. at 0.25 ms, with the laser on, sample stops: the metal is still
 #      liquid (the solver's liquidFraction), non-zero exit, no output;
 #   2. at the latest time the metal has solidified and sample writes its
@@ -34,7 +36,7 @@ cp "$settings/0.orig/U" "$settings/0.orig/p_rgh" cfd/0/
 # Without the surface forces and losses: their capillary time step (about
 # 5e-7 s on 10 um cells) would make this run some 30 times longer, and the
 # sampling does not depend on what shaped the surface.
-rm cfd/constant/surfaceProperties
+foamDictionary -entry forces -remove cfd/constant/surfaceProperties > /dev/null
 foamDictionary -entry boundaryField/zMin -set "{ type fixedValue; value uniform 298; }" cfd/0/T > /dev/null
 "$root/openfoam-solver/tools/makeScanPath" --start 50e-6 100e-6 0 --length 200e-6 --tracks 1 \
     --power 360 --speed 0.6 --out cfd/constant/scanPath

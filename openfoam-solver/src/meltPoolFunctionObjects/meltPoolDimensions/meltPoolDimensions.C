@@ -24,24 +24,19 @@ Foam::functionObjects::meltPoolDimensions::meltPoolDimensions
     referenceHeight_(0),
     ahead_(0),
     keyholeLimit_(-GREAT),
-    tracks_(path_->nTracks()),
-    series_
-    (
-        openCsv
-        (
-            outputDir_/"meltPool.csv",
-            "time,track,length_m,width_m,depth_m,keyholeDepth_m,moltenVolume_m3,maxTemperature_K"
-        )
-    )
+    tracks_(path_->nTracks())
 {
     read(dict);
-    // Restarted from a written time: the tracks measured until then.
+    // Restarted from a written time: the tracks measured until then, and
+    // the series carried on from the earlier run's file.
+    bool restarted = false;
     forAll(tracks_, i)
     {
         trackRecord& r = tracks_[i];
         const word key(trackKey(i));
         if (getProperty(key + "StartTime", r.startTime))
         {
+            restarted = true;
             r.endTime = getProperty<scalar>(key + "EndTime");
             r.length = getProperty<scalar>(key + "Length");
             r.width = getProperty<scalar>(key + "Width");
@@ -50,6 +45,11 @@ Foam::functionObjects::meltPoolDimensions::meltPoolDimensions
             r.peakTemperature = getProperty<scalar>(key + "PeakTemperature");
         }
     }
+    const string header("time,track,length_m,width_m,depth_m,keyholeDepth_m,moltenVolume_m3,maxTemperature_K");
+    series_ =
+        restarted
+      ? openContinuedCsv(runTime, name, "meltPool.csv", header)
+      : openCsv(outputDir_/"meltPool.csv", header);
 }
 
 

@@ -33,7 +33,8 @@ Description
     Writes postProcessing/<name>/<startTime>/meltPool.csv (every step) and
     tracks.csv (one row per track, rewritten at each write). The track
     records are kept with each written time (uniform/functionObjects), so
-    a run restarted from it carries on with them.
+    a run restarted from it carries on with them, and its meltPool.csv
+    begins with the earlier run's rows up to the restart (openContinuedCsv).
 
         meltPoolDimensions
         {
