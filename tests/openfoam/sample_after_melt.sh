@@ -7,9 +7,10 @@
 # until all metal is solid (the template's stopWhenSolid; a droplet thrown
 # off the pool can stay liquid in the argon for a millisecond: the metal
 # was solid at 1.58 ms; endTime 4 ms is the longest), about 20 s on one
-# core. Without the losses as well (before), and with the template's
-# interface compression icAlpha 1, the melt reached 11,500 K and the
-# momentum solver's floating-point trap stopped it at 0.67 ms. Checks:
+# core. Without the losses as well (before) the melt ran to 11,500 K, and
+# with interface compression icAlpha 1 (tried for the template, README
+# "Residue and spatter") the momentum solver's floating-point trap stopped
+# it at 0.67 ms. Checks:
 #   1. at 0.25 ms, with the laser on, sample stops: the metal is still
 #      liquid (the solver's liquidFraction), non-zero exit, no output;
 #   2. at the latest time the metal has solidified and sample writes its

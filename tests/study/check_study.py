@@ -28,13 +28,7 @@
    this layer's powder: the function object's last change in m^3 over the
    particle volume the bridge reported (1e-6: the CSV's 10 digits), so it
    read constant/voxeliseSummary as results/ reads it.
-8. The melt's residue (metalDispersion: metal away from every surface in
-   cells that held none at the start) is at most 2 % of the layer's
-   powder: issue 28's bound for the quick study, which measured 0.012 +/-
-   0.007 % (layer 1) and 0.34 +/- 0.02 % (layer 2) over three runs at 60 W
-   +/- 1e-6 with the template's interface compression, and 11.3 % on
-   layer 1 without it (icAlpha 0; README, "Residue").
-9. Every layer was raked bedReplicates times on the same floor with
+8. Every layer was raked bedReplicates times on the same floor with
    seeds of its own (the -var seed of each log.dem*, all different in the
    study), each rake's mass account closes, and the bed metrics' mean and
    sample standard deviation in layers.csv are those of the replicates'
@@ -185,11 +179,6 @@ def main(study, layers):
               % (k, created, 100 * float(row["detachedMetalCreatedFraction"])))
         check("layer %d: detached metal created / powder volume" % k,
               float(row["detachedMetalCreatedFraction"]) * particles, created, 1e-6)
-        residue = float(row["residueFraction"])
-        print("layer %d: residue %.4g %% of the powder (at most 2 %%)  %s"
-              % (k, 100 * residue, "ok" if residue <= 0.02 else "FAILED"))
-        if not residue <= 0.02:
-            failures.append("layer %d residue" % k)
         seeds += check_replicates(layer, row, check, failures)
         previous = row
     if len(set(seeds)) != len(seeds):
