@@ -55,13 +55,9 @@ REPLICATED_BED_METRICS = (("coverage", "coverage_mean", "coverage_std"),
                           ("meanBedHeight_m", "meanBedHeight_mean_m", "meanBedHeight_std_m"))
 
 
-def melt_records(layer):
-    """The melt's per-step series: metalDispersion's rows and
-    meltPoolDimensions' per-step pool, and energyBalance's rows."""
-    cfd = layer.path("cfd", "postProcessing")
-    return (_csv_rows(os.path.join(cfd, "metalDispersion", "*", "metalDispersion.csv")),
-            _csv_rows(os.path.join(cfd, "meltPoolDimensions", "*", "meltPool.csv")),
-            _csv_rows(os.path.join(cfd, "energyBalance", "*", "energyBalance.csv")))
+def _melt_series(layer, function_object, file):
+    """The rows of a function object's file in the layer's melt."""
+    return _csv_rows(layer.path("cfd", "postProcessing", function_object, "*", file))
 
 
 def _largest(rows, column):
@@ -141,7 +137,8 @@ def layer_row(layer):
     voxelised = read_dictionary(layer.path("cfd", "constant", "voxeliseSummary"))
     volume_in, volume_out = layer.metal_volumes()
     surface = layer.surface()
-    dispersion, _, energy = melt_records(layer)
+    dispersion = _melt_series(layer, "metalDispersion", "metalDispersion.csv")
+    energy = _melt_series(layer, "energyBalance", "energyBalance.csv")
     particle_volume = (float(voxelised["particleVolume"]) - float(voxelised["clippedVolume"])
                        - float(voxelised["floorOverlapVolume"]))
     row = {
@@ -186,10 +183,10 @@ def layer_row(layer):
 
 
 def track_rows(layer):
-    pool = _csv_rows(layer.path("cfd", "postProcessing", "meltPoolDimensions", "*", "tracks.csv"))
-    solid = {row["track"]: row for row in
-             _csv_rows(layer.path("cfd", "postProcessing", "solidificationConditions", "*", "tracks.csv"))}
-    dispersion, series, _ = melt_records(layer)
+    pool = _melt_series(layer, "meltPoolDimensions", "tracks.csv")
+    solid = {row["track"]: row for row in _melt_series(layer, "solidificationConditions", "tracks.csv")}
+    dispersion = _melt_series(layer, "metalDispersion", "metalDispersion.csv")
+    series = _melt_series(layer, "meltPoolDimensions", "meltPool.csv")
     beam_on = layer.study["laser"]["trackLength"] / layer.study["laser"]["speed"]
     rows = []
     for track in pool:
