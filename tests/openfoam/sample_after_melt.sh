@@ -6,7 +6,7 @@
 # surface forces, for speed) and melted by one 0.2 mm track, then cooled
 # until all metal is solid (the template's stopWhenSolid; a droplet thrown
 # off the pool can stay liquid in the argon for a millisecond: the metal
-# was solid at 1.58 ms; endTime 4 ms is the longest), about 20 s on one
+# was solid at 1.69 ms; endTime 4 ms is the longest), about 20 s on one
 # core. Without the losses as well (before) the melt ran to 11,500 K, and
 # with interface compression icAlpha 1 (tried for the template, README
 # "Residue and spatter") the momentum solver's floating-point trap stopped
