@@ -38,6 +38,12 @@ add_test(NAME bridge.read_fields_openfoam_wrote
 # ... and on every dictionary of the cases, against OpenFOAM's foamDictionary -expand.
 add_test(NAME bridge.reader_agrees_with_openfoam
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/reader_agrees_with_openfoam.sh $<TARGET_FILE:surface-bridge>)
+# The Python reader of fields (workflow/pbf_study/foam_fields.py) on fields
+# OpenFOAM wrote: ascii and binary, uniform and nonuniform, scalar and vector,
+# decomposed (a few seconds).
+add_test(NAME workflow.foam_fields_openfoam_wrote
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/foam_fields_openfoam_wrote.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(workflow.foam_fields_openfoam_wrote PROPERTIES LABELS openfoam TIMEOUT 120)
 # sample on a real melt: meltPoolFoam melts one track over voxelised particles (~40 s).
 add_test(NAME bridge.sample_after_melt
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/sample_after_melt.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:surface-bridge>)
