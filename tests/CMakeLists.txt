@@ -44,6 +44,9 @@ add_test(NAME bridge.reader_agrees_with_openfoam
 add_test(NAME workflow.foam_fields_openfoam_wrote
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/foam_fields_openfoam_wrote.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(workflow.foam_fields_openfoam_wrote PROPERTIES LABELS openfoam TIMEOUT 120)
+# The one writer and reader of constant/scanPath (workflow/pbf_study/scan_path.py; pure Python).
+add_test(NAME workflow.scan_path COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_scan_path.py)
+set_tests_properties(workflow.scan_path PROPERTIES LABELS unit TIMEOUT 60)
 # sample on a real melt: meltPoolFoam melts one track over voxelised particles (~40 s).
 add_test(NAME bridge.sample_after_melt
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/sample_after_melt.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:surface-bridge>)
