@@ -36,6 +36,7 @@ import subprocess
 import tempfile
 
 from layer_cost import build_environment, cells, make_layer, melt, replay, saved_bed
+from pbf_study.scan_path import dwell, move, write_scan_path  # noqa: E402 (layer_cost puts it on the path)
 
 
 def prepare(bed, directory, uniform_mesh, span):
@@ -47,11 +48,11 @@ def prepare(bed, directory, uniform_mesh, span):
     layer.prepare_cfd(case)
     laser, g = layer.study["laser"], layer.geometry
     x0, y0, z = laser["trackStart"], (g.width - (laser["tracks"] - 1) * laser["hatch"]) / 2, g.platform(1)
-    with open(os.path.join(case, "constant", "scanPath"), "w") as file:
-        file.write("# graded-mesh: beam off, track 1, beam off (scanPath.H's format)\n# mode x y z power value\n"
-                   "1 %r %r %r 0 %r\n" % (x0, y0, z, span["delay"]) +
-                   "0 %r %r %r %r %r\n" % (x0 + span["track"] * laser["speed"], y0, z, laser["power"], laser["speed"]) +
-                   "1 %r %r %r 0 %r\n" % (x0 + span["track"] * laser["speed"], y0, z, span["cooling"]))
+    x1 = x0 + span["track"] * laser["speed"]
+    write_scan_path(os.path.join(case, "constant", "scanPath"),
+                    [dwell((x0, y0, z), span["delay"]), move((x1, y0, z), laser["speed"], laser["power"]),
+                     dwell((x1, y0, z), span["cooling"])],
+                    ["graded-mesh: beam off, track 1, beam off (scanPath.H's format)", "mode x y z power value"])
     layer.set_entry(case, "system/controlDict", "endTime", repr(span["end"]))
     layer.set_entry(case, "system/controlDict", "writeInterval", repr(span["end"]))
     return case

@@ -43,6 +43,7 @@ import time
 sys.path.insert(0, os.path.join(os.environ["PBF_ROOT"], "workflow"))
 from pbf_study.geometry import Geometry, number  # noqa: E402
 from pbf_study.layer import Layer  # noqa: E402
+from pbf_study import scan_path  # noqa: E402
 from pbf_study.staging import Stage  # noqa: E402
 from pbf_study.study_dict import read_study_dict  # noqa: E402
 
@@ -138,13 +139,13 @@ def write_scan_path(case, layer, span):
     power, speed, hatch = laser["power"], laser["speed"], laser["hatch"]
     x0, y0, z = laser["trackStart"], (g.width - (laser["tracks"] - 1) * hatch) / 2, g.platform(1)
     x1 = x0 + (span["warm"] + span["track"]) * speed
-    with open(os.path.join(case, "constant", "scanPath"), "w") as file:
-        file.write("# layer-cost: beam off, track 1 (warm-up and measured), turn-around, track 2 (back)\n"
-                   "# mode x y z power value\n"
-                   "1 %r %r %r 0 %r\n" % (x0, y0, z, span["delay"]) +
-                   "0 %r %r %r %r %r\n" % (x1, y0, z, power, speed) +
-                   "0 %r %r %r 0 %r\n" % (x1, y0 + hatch, z, hatch / span["turnaround"]) +
-                   "0 %r %r %r %r %r\n" % (x1 - span["track"] * speed, y0 + hatch, z, power, speed))
+    scan_path.write_scan_path(
+        os.path.join(case, "constant", "scanPath"),
+        [scan_path.dwell((x0, y0, z), span["delay"]), scan_path.move((x1, y0, z), speed, power),
+         scan_path.move((x1, y0 + hatch, z), hatch / span["turnaround"]),
+         scan_path.move((x1 - span["track"] * speed, y0 + hatch, z), speed, power)],
+        ["layer-cost: beam off, track 1 (warm-up and measured), turn-around, track 2 (back)",
+         "mode x y z power value"])
 
 
 def build_environment(build):
