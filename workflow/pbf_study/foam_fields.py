@@ -35,7 +35,7 @@ COMPONENTS = {"scalar": 1, "vector": 3, "sphericalTensor": 1, "symmTensor": 6, "
 
 def _numbers(text, file):
     try:
-        return [float(word) for word in text.replace("(", " ").replace(")", " ").split()]
+        return list(map(float, text.replace("(", " ").replace(")", " ").split()))
     except ValueError:
         raise StageError("%s: internalField holds '%s', not numbers" % (file, text[:80]))
 
@@ -43,7 +43,7 @@ def _numbers(text, file):
 def _elements(numbers, components):
     if components == 1:
         return numbers
-    return [tuple(numbers[i:i + components]) for i in range(0, len(numbers), components)]
+    return list(zip(*[iter(numbers)] * components))   # consecutive groups of `components`
 
 
 def parse_internal_field(text, file="(field)", cells=None):
