@@ -103,22 +103,21 @@ PY
 foamFormatConvert -case case -time 0.001 > log.foamFormatConvert 2>&1 || { cat log.foamFormatConvert; exit 1; }
 
 python3 - "$bridge" case/0.001 <<'PY'
-import json, re, subprocess, sys
+import json, os, subprocess, sys
+sys.path.insert(0, os.path.join(os.environ["PBF_ROOT"], "workflow"))
+from pbf_study.foam_fields import parse_internal_field
+from pbf_study.staging import StageError
 bridge, directory = sys.argv[1:]
 expected = json.load(open("values.json"))
-NUMBER = r"[-+.0-9eE]+"
 
 def values(text):
-    """Numbers of a list the bridge printed: nonuniform List<T> N(...)."""
-    match = re.fullmatch(r"nonuniform List<(\w+)> (\d+)\((.*)\)", text)
-    if not match:
+    """Numbers of a list the bridge printed (nonuniform List<T> N(...)), vectors as lists."""
+    if not text.startswith("nonuniform "):
         raise SystemExit("FAIL not a nonuniform list: " + text[:200])
-    numbers = [float(v) for v in re.findall(NUMBER, match.group(3))]
-    if match.group(1) == "vector":
-        numbers = [numbers[i:i + 3] for i in range(0, len(numbers), 3)]
-    if len(numbers) != int(match.group(2)):
-        raise SystemExit("FAIL list of %s elements holds %d" % (match.group(2), len(numbers)))
-    return numbers
+    try:
+        return [list(v) if isinstance(v, tuple) else v for v in parse_internal_field(text)]
+    except StageError as error:
+        raise SystemExit("FAIL %s" % error)
 
 failures = 0
 for name, fields in expected.items():
@@ -164,12 +163,17 @@ printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n0\nITEM: BOX BOUNDS pp pp pp\n
 "$bridge" voxelise --dump empty.dump --out next --bounds 0 4e-5 0 3e-5 0 4e-5 --cell-size 1e-5 \
     --periodic y --solid-below case > log.voxelise 2>&1 || { cat log.voxelise; exit 1; }
 python3 - "$bridge" <<'PY'
-import json, subprocess, sys
+import json, os, subprocess, sys
+sys.path.insert(0, os.path.join(os.environ["PBF_ROOT"], "workflow"))
+from pbf_study.foam_fields import parse_internal_field
+from pbf_study.staging import StageError
 read = subprocess.run([sys.argv[1], "foam-dictionary", "--file", "next/0/alpha.metal"],
                       capture_output=True, text=True, check=True)
 internal = json.loads(read.stdout)["internalField"]
-prefix = "nonuniform List<scalar> %d(" % 48
-written = [float(v) for v in internal[len(prefix):-1].split()] if internal.startswith(prefix) else []
+try:
+    written = parse_internal_field(internal, "next/0/alpha.metal", 48) if internal.startswith("nonuniform") else []
+except StageError:
+    written = []
 wanted = json.load(open("values.json"))["alpha.metal"]["internalField"]
 ok = written[:24] == wanted and written[24:] == [0.0] * 24
 print("%-4s voxelise --solid-below: the binary alpha.metal's 24 cells carried over %s, 24 empty cells above"

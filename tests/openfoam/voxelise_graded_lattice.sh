@@ -17,6 +17,8 @@
 set -euo pipefail
 bridge=$1
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+# The Python below reads the files through this bridge (pbf_study.bridge).
+export PBF_BUILD_DIR=$(cd "$(dirname "$bridge")/.." && pwd)
 source "$here/../../etc/bashrc"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -42,24 +44,23 @@ done
 
 python3 - "$work" <<'PY'
 import os
-import re
 import sys
+
+sys.path.insert(0, os.path.join(os.environ["PBF_ROOT"], "workflow"))
+from pbf_study.bridge import read_dictionary  # noqa: E402
+from pbf_study.foam_fields import read_internal_field  # noqa: E402
 
 work = sys.argv[1]
 h = 10e-6
 
 
 def internal_field(case, name):
-    text = open(os.path.join(work, case, "0", name)).read()
-    match = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(([^)]*)\)", text)
-    values = [float(v) for v in match.group(2).split()]
-    assert len(values) == int(match.group(1))
-    return values
+    return read_internal_field(os.path.join(work, case, "0", name))
 
 
 def summary_list(case, key):
-    text = open(os.path.join(work, case, "constant", "voxeliseSummary")).read()
-    return [float(v) for v in re.search(r"^%s\s+\(([^)]*)\)" % key, text, re.M).group(1).split()]
+    return [float(v) for v in read_dictionary(os.path.join(work, case, "constant", "voxeliseSummary"))[key]
+            .strip("()").split()]
 
 
 def integral(case):

@@ -158,11 +158,10 @@ foamDictionary -entry writeInterval -set 1 "$work/diverging/system/controlDict" 
 if expect_fatal diverging "Temperature out of bounds at time"; then
     last=$(cd "$work/diverging" && foamListTimes -latestTime 2>/dev/null | tail -n 1)
     peak=$(python3 - "$work/diverging/$last/T" <<'PY'
-import os, re, sys
+import os, sys
 sys.path.insert(0, os.path.join(os.environ["PBF_ROOT"], "workflow"))
-from pbf_study.bridge import read_dictionary
-internal = read_dictionary(sys.argv[1])["internalField"]
-print(max(float(v) for v in re.fullmatch(r"nonuniform List<scalar> \d+\((.*)\)", internal).group(1).split()))
+from pbf_study.foam_fields import read_internal_field
+print(max(read_internal_field(sys.argv[1])))
 PY
 )
     if [ -n "$last" ] && [ "$last" != 0 ] && awk -v p="$peak" 'BEGIN {exit !(p < 2500)}'; then

@@ -21,13 +21,15 @@ trap 'rm -rf "$work"' EXIT
 cp -r "$PBF_ROOT/cases/verification/laser-track" "$work/case"
 cd "$work/case"
 ./Allclean > /dev/null
-cat > constant/scanPath <<'PATH'
-# mode x y z power value
-1 0.15e-3 0 0 0 1e-4
-0 0.25e-3 0 0 150 0.5
-1 0.25e-3 0 0 0 3e-4
-0 0.40e-3 0 0 150 0.5
-PATH
+# Beam off 0.1 ms, on 0.2 ms, off 0.3 ms, on 0.3 ms (the project's one scan-path writer).
+python3 - <<'PY'
+import os, sys
+sys.path.insert(0, os.path.join(os.environ["PBF_ROOT"], "workflow"))
+from pbf_study.scan_path import dwell, move, write_scan_path
+write_scan_path("constant/scanPath", [dwell((0.15e-3, 0, 0), 1e-4), move((0.25e-3, 0, 0), 0.5, 150),
+                                      dwell((0.25e-3, 0, 0), 3e-4), move((0.40e-3, 0, 0), 0.5, 150)],
+                ["mode x y z power value"])
+PY
 template="$PBF_ROOT/cases/single-layer-melt/system/controlDict"
 for entry in courantCells maxGasCo thermalOnlySteps maxDi stopWhenSolid; do
     foamDictionary system/controlDict -entry $entry -add "$(foamDictionary "$template" -entry $entry -value)" > /dev/null
