@@ -20,7 +20,8 @@ Asserts that the reader gives
   - decomposed: the processors in processor order, their cells one after
     another, each cell (found by its centre) with the serial case's values;
   - errors name the file: a uniform field without its number of cells, a
-    list of the wrong length, a file without internalField.
+    list of the wrong length, a file without internalField;
+and that read_vector_rows reads a function object's table of vectors.
 Seconds on one core."""
 import os
 import shutil
@@ -31,7 +32,8 @@ import unittest
 
 sys.path.insert(0, os.path.join(os.environ["PBF_ROOT"], "workflow"))
 from pbf_study.foam_fields import (parse_internal_field, processor_directories,  # noqa: E402
-                                   read_decomposed_field, read_internal_field, uniform_value)
+                                   read_decomposed_field, read_internal_field, read_vector_rows,
+                                   uniform_value)
 from pbf_study.staging import StageError  # noqa: E402
 
 NX, NY, NZ = 4, 3, 2
@@ -183,6 +185,17 @@ class FoamFieldsOpenFoamWrote(unittest.TestCase):
             parse_internal_field("nonuniform List<vector> 2((1 2 3) (4 5))", "f")
         with self.assertRaisesRegex(StageError, "f: internalField 'nonuniform List<label>"):
             parse_internal_field("nonuniform List<label> 2(1 2)", "f")
+
+    def test_vector_rows_of_a_function_objects_table(self):
+        table = os.path.join(self.work, "volFieldValue.dat")
+        with open(table, "w") as file:
+            file.write("# Volume field value\n# Time        \tvolIntegrate(U)\n"
+                       "1e-05\t(1.5 -2e-07 3)\n\n2e-05\t(4 5 6)\t7\n")
+        self.assertEqual(read_vector_rows(table), [(1e-05, (1.5, -2e-07, 3.0)), (2e-05, (4.0, 5.0, 6.0))])
+        with open(table, "a") as file:
+            file.write("3e-05\t(4 5)\n")
+        with self.assertRaisesRegex(ValueError, "volFieldValue.dat:6: expected `time \\(x y z\\)"):
+            read_vector_rows(table)
 
 
 if __name__ == "__main__":

@@ -20,7 +20,12 @@ processor1, ..., processor10), their cells one after another.
 
 Anything else (a field without an internalField, a list of the wrong
 length or kind, a uniform field whose number of cells is not given) is a
-StageError naming the file. docs/openfoam-reader.md says more.
+StageError naming the file.
+
+The tables function objects write (postProcessing/*/*.dat) are not
+OpenFOAM files; read_vector_rows reads those whose rows are a time and a
+vector (volFieldValue of a vector field, momentum). docs/openfoam-reader.md
+says more.
 """
 import glob
 import os
@@ -124,3 +129,26 @@ def read_decomposed_field(case, time, name, cells=None):
         values += read_internal_field(os.path.join(processor, time, name),
                                       None if cells is None else cells[rank])
     return values
+
+
+def read_vector_rows(file):
+    """The rows of a function object's table (postProcessing/<name>/<time>/
+    <file>.dat: volFieldValue, momentum, ...) whose first column is the time
+    and whose first parenthesised group is a vector, as (time, (x, y, z));
+    `#` lines and blank lines are skipped. ValueError naming the file and
+    line of a row that is not so."""
+    rows = []
+    with open(file) as lines:
+        for number, line in enumerate(lines, 1):
+            if line.startswith("#") or not line.strip():
+                continue
+            vector = re.search(r"\(([^)]*)\)", line)
+            try:
+                time = float(line.split(None, 1)[0])
+                components = tuple(float(v) for v in vector.group(1).split())
+            except (AttributeError, ValueError):
+                components = ()
+            if len(components) != 3:
+                raise ValueError("%s:%d: expected `time (x y z) ...`, found '%s'" % (file, number, line.rstrip()))
+            rows.append((time, components))
+    return rows
