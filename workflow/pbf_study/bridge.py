@@ -36,6 +36,20 @@ def read_dictionary(file):
     return json.loads(result.stdout)
 
 
+def read_entry(file, name):
+    """The text of entry `name` of an OpenFOAM dictionary (read_dictionary's
+    text of its tokens), a/b for entry b of sub-dictionary a, as
+    `foamDictionary -entry a/b -value` prints it but with every number as
+    written; a sub-dictionary is a dict. StageError naming the file if
+    there is no such entry."""
+    value = read_dictionary(file)
+    for part in name.split("/"):
+        if not isinstance(value, dict) or part not in value:
+            raise StageError("%s: no entry %s" % (file, name))
+        value = value[part]
+    return value
+
+
 def read_summary(file):
     """The `key value` lines of a bridge verb's summary (not an OpenFOAM file), values as text."""
     values = {}
