@@ -186,6 +186,16 @@ class FoamFieldsOpenFoamWrote(unittest.TestCase):
         with self.assertRaisesRegex(StageError, "f: internalField 'nonuniform List<label>"):
             parse_internal_field("nonuniform List<label> 2(1 2)", "f")
 
+    def test_tensors_as_tuples(self):
+        # As the bridge prints them (ascii lists token by token, binary ones compact).
+        self.assertEqual(parse_internal_field("nonuniform List<symmTensor> 1 ( ( 1 2 3 4 5 6 ) )"),
+                         [(1.0, 2.0, 3.0, 4.0, 5.0, 6.0)])
+        self.assertEqual(parse_internal_field("nonuniform List<tensor> 1((1 2 3 4 5 6 7 8 9))"),
+                         [tuple(float(v) for v in range(1, 10))])
+        self.assertEqual(parse_internal_field("uniform ( 1 0 0 0 1 0 0 0 1 )", cells=2),
+                         [(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)] * 2)
+        self.assertEqual(parse_internal_field("nonuniform List<scalar> 0()"), [])
+
     def test_vector_rows_of_a_function_objects_table(self):
         table = os.path.join(self.work, "volFieldValue.dat")
         with open(table, "w") as file:
