@@ -93,6 +93,10 @@ add_verification_case(metal_dispersion metal-dispersion ./checkDispersion)
 # On 2 ranks (a processor patch between the cells it checks): 2 slots, as
 # solver.decomposed_melt.
 set_tests_properties(verification.metal_dispersion PROPERTIES PROCESSORS 2)
+# The residue clean-up's moves, on 2 ranks (the first across the processor
+# patch) and on 1.
+add_verification_case(residue_gathering residue-gathering ./checkGathering)
+set_tests_properties(verification.residue_gathering PROPERTIES PROCESSORS 2)
 # The template's step controls (thermal-only steps, the end when solid) on
 # laser-track's energy balance.
 add_test(NAME verification.thermal_only_steps

@@ -167,3 +167,19 @@ surfaceForces metalSurfaceForces
     metalSurface, mixture, T, liquidFraction
 );
 surfaceHeatLosses surfaceLoss(surfaceProperties, mixture.subDict(mixture.phase1Name()), metalSurface);
+// The conservative clean-up of the keyhole's residue, if fvSolution's alpha
+// dictionary asks for it (gatherResidue.H, residueGathering.H).
+autoPtr<residueGathering> residueGatherer;
+{
+    const dictionary& alphaControls = mesh.solverDict(alpha1.name());
+    if (alphaControls.lookupOrDefault<Switch>("gatherResidue", false))
+    {
+        residueGatherer.reset
+        (
+            new residueGathering
+            (
+                mesh, melting, alphaControls.lookupOrDefault<label>("residueReach", 10)
+            )
+        );
+    }
+}

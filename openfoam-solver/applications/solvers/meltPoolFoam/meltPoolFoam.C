@@ -46,6 +46,7 @@ Description
 #include "meltingModel.H"
 #include "surfaceForces.H"
 #include "surfaceHeatLosses.H"
+#include "residueGathering.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -117,6 +118,7 @@ int main(int argc, char *argv[])
         {
             #include "alphaControls.H"
             #include "alphaEqnSubCycle.H"
+            #include "gatherResidue.H"
 
             mixture.correct();
 

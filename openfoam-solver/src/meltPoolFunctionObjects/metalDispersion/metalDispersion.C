@@ -4,6 +4,7 @@
 #include "IOdictionary.H"
 #include "syncTools.H"
 #include "regionSplit.H"
+#include "uniformDimensionedFields.H"
 #include "mathematicalConstants.H"
 
 #include <limits>
@@ -42,7 +43,7 @@ namespace
         "detachedMetal_m3,detachedMetalChange_m3,detachedMetalChangeFraction,"
         "residue_m3,residueFraction,detachedBodies,detachedBodyVolume_m3,"
         "spatterBodies,spatterVolume_m3,spatterMaxDiameter_m,spatterMeanDiameter_m,"
-        "spatterMaxSpeed_m_per_s,spatterSolidVolume_m3";
+        "spatterMaxSpeed_m_per_s,spatterSolidVolume_m3,gatheredResidue_m3";
 }
 
 
@@ -308,7 +309,15 @@ Foam::functionObjects::metalDispersion::measure
     reduce(m.detachedMetal, sumOp<scalar>());
     reduce(m.residue, sumOp<scalar>());
     measureBodies(a, U, liquidFraction, m);
+    m.gatheredResidue = gatheredResidue();
     return m;
+}
+
+
+Foam::scalar Foam::functionObjects::metalDispersion::gatheredResidue() const
+{
+    const auto* gathered = mesh_.findObject<uniformDimensionedScalarField>("residueGathered");
+    return gathered ? gathered->value() : 0;
 }
 
 
@@ -344,7 +353,8 @@ void Foam::functionObjects::metalDispersion::writeRow
             << ',' << ofPowder(change) << ',' << m.residue << ',' << ofPowder(m.residue)
             << ',' << m.detachedBodies << ',' << m.detachedBodyVolume << ',' << m.spatterBodies
             << ',' << m.spatterVolume << ',' << m.spatterMaxDiameter << ',' << m.spatterMeanDiameter
-            << ',' << m.spatterMaxSpeed << ',' << m.spatterSolidVolume << endl;
+            << ',' << m.spatterMaxSpeed << ',' << m.spatterSolidVolume
+            << ',' << m.gatheredResidue << endl;
     }
 }
 
@@ -386,7 +396,8 @@ bool Foam::functionObjects::metalDispersion::execute()
             csv_ = openCsv(outputDirectory(time_, name())/file, header);
             start_ = readStart(alpha.oldTime().primitiveField());
             startTime_ = time_.timeName(time_.startTime().value());
-            const measures start(measure(alpha.oldTime(), U.oldTime(), f.oldTime()));
+            measures start(measure(alpha.oldTime(), U.oldTime(), f.oldTime()));
+            start.gatheredResidue = 0;
             initialDetachedMetal_ = start.detachedMetal;
             writeRow(time_.startTime().value(), time_.startTimeIndex(), 0, "-", start);
         }

@@ -44,7 +44,10 @@ Description
       spatter bodies' count, metal volume, largest and mean equivalent
       diameter (6 V / pi)^(1/3), largest |U|, and the metal of the spatter
       bodies that are all solid (liquidFraction <= 0.5: thrown out and
-      frozen where it landed, on the bed or the lid).
+      frozen where it landed, on the bed or the lid);
+    - gatheredResidue_m3: the metal the solver's residue clean-up
+      (fvSolution's gatherResidue, residueGathering.H) has moved back to
+      the nearest metal since the melt began; 0 without it.
 
     The powder volume is the entry powderVolume [m^3] when given, else the
     particles' volume inside the window from constant/voxeliseSummary,
@@ -102,6 +105,7 @@ class metalDispersion
         scalar spatterMeanDiameter;
         scalar spatterMaxSpeed;
         scalar spatterSolidVolume;
+        scalar gatheredResidue;
     };
 
     // What each cell held at the start of the melt.
@@ -141,6 +145,9 @@ class metalDispersion
         const volVectorField& U,
         const volScalarField& liquidFraction
     ) const;
+
+    // The residue the solver's clean-up has gathered so far [m^3].
+    scalar gatheredResidue() const;
 
     void writeRow
     (

@@ -19,6 +19,7 @@ Description
 #include "fvMeshFunctionObject.H"
 #include "OFstream.H"
 #include "scanPath.H"
+#include "cellNeighbours.H"
 
 namespace Foam
 {
@@ -45,12 +46,6 @@ autoPtr<OFstream> openContinuedCsv
     const word& file,
     const string& header
 );
-
-
-// The cells that have a face neighbour in `set` (one flag per cell), on
-// this processor through the internal faces and across processor and cyclic
-// patches through the neighbours' flags swapped there.
-boolList besideSet(const fvMesh& mesh, const boolList& set);
 
 
 class scanTrackFunctionObject
