@@ -129,8 +129,17 @@ foreach(mode kills disk)
     set_tests_properties(${name} PROPERTIES LABELS "study" TIMEOUT 600 FIXTURES_REQUIRED quick_study_run
         SKIP_RETURN_CODE 77)
 endforeach()
-# The Slurm example can run only on a cluster: here, its syntax.
+# The Slurm example's syntax (cheap, and needs no Slurm) ...
 add_test(NAME study.slurm_example COMMAND bash -n ${PROJECT_SOURCE_DIR}/etc/slurm/study.sbatch)
+# ... and the example for real: submitted with sbatch --wait -n 2 to a
+# one-node Slurm on this machine (etc/slurm/start-one-node-cluster, which
+# installs and starts it as root; not root and none running: skipped), its
+# ranks started by srun; layer 2 of study.quick's run 1 again, its results
+# within 1 % of the mpirun run's (docs/cluster-slurm.md).
+add_test(NAME study.slurm
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/slurm_study.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(study.slurm PROPERTIES LABELS "study;slurm;liggghts;openfoam" TIMEOUT 1800 PROCESSORS 2
+    FIXTURES_REQUIRED quick_study_run SKIP_RETURN_CODE 77)
 set_tests_properties(study.quick PROPERTIES LABELS "study;liggghts;openfoam" TIMEOUT 1500 PROCESSORS 2
     FIXTURES_SETUP quick_study_run)
 set_tests_properties(study.bad_input PROPERTIES LABELS "study" TIMEOUT 600)
