@@ -17,9 +17,13 @@
 # first unfinished stage, a melt from its last write (--requeue lets Slurm
 # do that itself after a node failure).
 #
-# Only the syntax of this file is tested (tests/CMakeLists.txt,
-# study.slurm_example); the launcher itself is tested with mpirun on 2
-# local ranks (study.quick). Edit the #SBATCH lines for your cluster
+# Tested for real (CTest study.slurm, tests/study/slurm_study.sh): it is
+# submitted with `sbatch --wait -n 2` to a one-node Slurm on the test
+# machine (etc/slurm/start-one-node-cluster) with launcher "srun -n {ranks}"
+# on the quick study, and its results are the mpirun run's (study.quick)
+# within 1 %. With Debian's Open MPI, srun starts the ranks through Slurm's
+# PMIx: MpiDefault=pmix in slurm.conf, or "srun --mpi=pmix -n {ranks}"
+# (docs/cluster-slurm.md). Edit the #SBATCH lines for your cluster
 # (partition, account, time); OpenFOAM, LIGGGHTS and Open MPI must be
 # installed on every node as etc/install-dependencies installs them.
 #SBATCH --job-name=pbf-study
