@@ -17,13 +17,22 @@
 # x = 0.2 mm, the middle of both tracks, so each pool crosses the
 # processor boundary. About a minute on one core.
 # It runs without the template's isotropic compression (icAlpha 0; cAlpha 1
-# stays): with it the melt amplifies round-off so fast (the largest alpha
-# difference of the two decompositions 2e-9 at 50 us, 1e-4 at 200 us, the
-# whole fraction by 400 us; without it 4e-8 at 100 us, 1e-4 at 400 us) that
-# track 1's pool is already another realisation, and 1 % would measure the
-# chaos, not the decomposition. icAlpha is OpenFOAM's own compression flux
-# (VoF/alphaEqn.H); what this test guards, the solver's and its models'
-# exchanges across processor faces, is the same with and without it.
+# stays) and without its residue clean-up (gatherResidue no): with either
+# the melt amplifies round-off so fast that track 1's pool is already
+# another realisation, and 1 % would measure the chaos, not the
+# decomposition. With icAlpha 1 the largest alpha difference of the two
+# decompositions is 2e-9 at 50 us, 1e-4 at 200 us, the whole fraction by
+# 400 us (without it 4e-8 at 100 us, 1e-4 at 400 us). With the clean-up
+# (its moves are all-or-nothing at alpha 0.5 and the molten temperature),
+# one rank against one rank with the power 1e-6 higher: track 1's R -7.3 %,
+# cooling rate -4.8 %, track 2's solidification events +16 %; one against
+# two ranks within that spread (track 1's R -1.6 %, cooling rate -5.9 %,
+# track 2's events +7.1 %). icAlpha is
+# OpenFOAM's own compression flux (VoF/alphaEqn.H), and the clean-up's
+# moves across processor faces are checked cell by cell by
+# verification.residue_gathering; what this test guards, the exchanges of
+# the solver and its other models across processor faces, is the same with
+# and without them.
 # Checks, per track: length, width, depth and peak temperature of the
 # melt pool (meltPoolDimensions), number of solidification events and
 # mean G, R and cooling rate (solidificationConditions) within 1 %; the
@@ -46,6 +55,7 @@ python3 "$root/tests/tools/make_sphere_pack.py" --out pack.dump --count 40 \
 cp -r "$settings/constant" "$settings/system" serial/
 cp "$settings/0.orig/U" "$settings/0.orig/p_rgh" serial/0/
 foamDictionary -entry 'solvers/"alpha.metal.*"/icAlpha' -set 0 serial/system/fvSolution > /dev/null
+foamDictionary -entry 'solvers/"alpha.metal.*"/gatherResidue' -set no serial/system/fvSolution > /dev/null
 foamDictionary -entry boundaryField/zMin -set "{ type fixedValue; value uniform 298; }" serial/0/T > /dev/null
 "$root/openfoam-solver/tools/makeScanPath" --start 100e-6 50e-6 0 --length 200e-6 --hatch 100e-6 \
     --tracks 2 --power 120 --speed 0.6 --turnaround 1e-4 --out serial/constant/scanPath > /dev/null

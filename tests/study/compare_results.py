@@ -19,11 +19,40 @@ that differs by that much, is another realisation of a chaotic melt: with
 the laser power changed by 1e-6 (60.00006 W for 60 W) its detached-metal
 fraction went from 0.239 to -0.069, its Sz by 5.7 % and a track's width
 by a cell, so study.quick compares the resumed layer only.
+Figures that are zero but for round-off, or a small share of what they
+are a share of, are compared on the scale at which the study reads them,
+not relative to themselves: the metal mass change (a relative figure,
+round-off of order 1e-9; scale 1e-6, the decomposed test's), the energy
+imbalance (a share of the absorbed energy; scale 1e-4, a two-hundredth
+of the 2 % the study allows) and the residue and the residue gathered
+back to the metal (the residue 0.007 % of the powder in
+study.quick's layer 1, a twentieth of a cell; scale 1e-3 of the powder,
+a thousandth of the 2 % allowed). With the isotropic compression the melt
+amplifies a restart's last-digit differences faster: resumed at 0.5 ms,
+study.quick's layer 1 ended with residue 4.46e-17 against 3.98e-17 m^3,
+imbalance -1.18e-5 against -1.09e-5 and mass change -8.0e-10 against
+-7.0e-10, every other figure within 1 %.
 Prints the largest difference of each file; exits 1 on any mismatch.
 """
 import csv
 import os
 import sys
+
+
+# The scale below which a difference of these columns does not count
+# (the docstring says why): a number, or the column of the same row whose
+# share it is.
+SCALE = {"relativeMetalMassChange": 1e-6, "relativeEnergyImbalance": 1e-4,
+         "residueFraction": 1e-3, "residueFraction_end": 1e-3,
+         "residue_m3": ("voxelisedParticleVolume_m3", 1e-3),
+         "gatheredResidue_m3": ("voxelisedParticleVolume_m3", 1e-3)}
+
+
+def scale(header, row, column):
+    s = SCALE.get(column, 0.0)
+    if isinstance(s, tuple):
+        return abs(float(row[header.index(s[0])])) * s[1]
+    return s
 
 
 def compare(a, b, tolerance, layers=None):
@@ -43,7 +72,7 @@ def compare(a, b, tolerance, layers=None):
                 if x != y:
                     problems.append("%s line %d, %s: %r against %r" % (os.path.basename(a), r, column, x, y))
                 continue
-            difference = abs(u - v) / max(abs(u), abs(v)) if u != v else 0.0
+            difference = abs(u - v) / max(abs(u), abs(v), scale(header, row_a, column)) if u != v else 0.0
             if difference > largest[0]:
                 largest = (difference, "line %d, %s: %s against %s" % (r, column, x, y))
             if difference > tolerance:

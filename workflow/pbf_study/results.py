@@ -19,7 +19,7 @@ LAYER_COLUMNS = [
     "meanBedHeight_mean_m", "meanBedHeight_std_m",
     "voxelisedParticleVolume_m3", "solidBelowVolume_m3", "residueBelowVolume_m3", "metalVolumeIn_m3", "metalVolumeOut_m3",
     "sampledMetalVolume_m3", "sampledSolidVolume_m3", "meanSurfaceHeight_m", "Sa_m", "Sq_m", "Sz_m",
-    "detachedMetalCreatedFraction", "residue_m3", "residueFraction",
+    "detachedMetalCreatedFraction", "residue_m3", "residueFraction", "gatheredResidue_m3",
     "spatterBodies", "spatterVolume_m3", "spatterSolidVolume_m3", "spatterMaxDiameter_m", "spatterMaxSpeed_m_per_s",
     "absorbedEnergy_J", "boundaryEnergyShare", "heldCellMaxT_K", "relativeEnergyImbalance",
     "relativeMetalMassChange",
@@ -74,6 +74,8 @@ def melt_figures(dispersion, energy):
     absorbed = float(last["absorbedEnergy_J"]) if last else 0.0
     return {
         "residue_m3": end.get("residue_m3", ""), "residueFraction": end.get("residueFraction", ""),
+        # what the solver's clean-up returned to the metal (fvSolution gatherResidue)
+        "gatheredResidue_m3": end.get("gatheredResidue_m3", ""),
         "spatterBodies": end.get("spatterBodies", ""), "spatterVolume_m3": end.get("spatterVolume_m3", ""),
         "spatterSolidVolume_m3": end.get("spatterSolidVolume_m3", ""),
         "spatterMaxDiameter_m": _largest(dispersion, "spatterMaxDiameter_m"),
