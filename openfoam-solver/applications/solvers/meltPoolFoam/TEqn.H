@@ -34,10 +34,26 @@
 
     surfaceLoss.correct();
 
+    // The metal fraction bounded to [0, 1] wherever it weights a cell's
+    // heat capacity, conductivity or latent heat, as interFoam's mixture
+    // bounds it for the viscosity (incompressibleTwoPhaseMixture): MULES
+    // leaves undershoots in the gas beside a fast melt (to -6.7e-4 in the
+    // default layer's first 10 us), and with the metal's rho Cp 3800 times
+    // the argon's one below -2.6e-4 made the cell's heat capacity negative
+    // (seen: its temperature ran away and the evaporation flux overflowed
+    // at 7.3 us of that layer's track 1). The advection keeps the MULES
+    // flux, so energy is conserved but for what the bound takes away.
+    const auto bounded = [](const volScalarField& a)
+    {
+        return min(max(a, dimensionedScalar(dimless, Zero)), dimensionedScalar("one", dimless, 1.0));
+    };
+    const volScalarField metal(bounded(alpha1));
+    const volScalarField metalOld(bounded(alpha1.oldTime()));
+
     const volScalarField CpMetal(metalThermo.Cp(T));
     const volScalarField CpGas(gasThermo.Cp(T));
-    rhoCp = alpha1*rho1*CpMetal + alpha2*rho2*CpGas;
-    kappa = alpha1*metalThermo.kappa(T) + alpha2*gasThermo.kappa(T);
+    rhoCp = metal*rho1*CpMetal + (1 - metal)*rho2*CpGas;
+    kappa = metal*metalThermo.kappa(T) + (1 - metal)*gasThermo.kappa(T);
 
     // Consistent with the MULES metal flux alphaPhi10 (interFoam's name:
     // the metal volume flux of the alpha equation, from interFoam's
@@ -56,7 +72,7 @@
     const dimensionedScalar rDeltaT(1/runTime.deltaT());
     const volScalarField::Internal latentOld
     (
-        rho1*L*alpha1.oldTime()()*liquidFraction.oldTime()()
+        rho1*L*metalOld()*liquidFraction.oldTime()()
     );
 
     // Conduction and convection: kappa and the fluxes are those of the
@@ -101,8 +117,8 @@
             dimensionedScalar(rhoCp.dimensions(), Zero)
         );
         rhoCpChord.field() =
-            alpha1.oldTime().primitiveField()*rho1.value()*metalThermo.chordCp(T, T.oldTime())
-          + alpha2.oldTime().primitiveField()*rho2.value()*gasThermo.chordCp(T, T.oldTime());
+            metalOld.primitiveField()*rho1.value()*metalThermo.chordCp(T, T.oldTime())
+          + (1 - metalOld.primitiveField())*rho2.value()*gasThermo.chordCp(T, T.oldTime());
 
         fvScalarMatrix TEqn
         (
@@ -111,8 +127,8 @@
          ==
             laserPowerDensity()
           - surfaceLoss.sink(T)
-          - rDeltaT*(rho1*L*alpha1()*(liquidFraction() - slope*meltingTemperature) - latentOld)
-          - fvm::Sp(rDeltaT*rho1*L*alpha1()*slope, T)
+          - rDeltaT*(rho1*L*metal()*(liquidFraction() - slope*meltingTemperature) - latentOld)
+          - fvm::Sp(rDeltaT*rho1*L*metal()*slope, T)
           - fvc::div(alphaPhi10*rho1*L*fvc::interpolate(liquidFraction))
           + fvOptions(rhoCp, T)
         );
@@ -137,7 +153,7 @@
             );
             // Weighted by the metal fraction: the liquid fraction of gas
             // carries no latent heat and must not hold up convergence.
-            change = max(change, alpha1[celli]*mag(updated - liquidFraction[celli]));
+            change = max(change, metal[celli]*mag(updated - liquidFraction[celli]));
             liquidFraction[celli] = updated;
         }
         reduce(change, maxOp<scalar>());
@@ -146,7 +162,7 @@
 
     surfaceLoss.correctPowers(T);
 
-    rhoBuoyancy = alpha1*rho1*metalThermo.buoyancyFactor(T) + alpha2*rho2*gasThermo.buoyancyFactor(T);
+    rhoBuoyancy = metal*rho1*metalThermo.buoyancyFactor(T) + (1 - metal)*rho2*gasThermo.buoyancyFactor(T);
 
     Info<< "Liquid fraction: " << iteration << " iteration(s), max change "
         << change << " (tolerance " << liquidFractionTolerance << ")" << endl;
