@@ -426,6 +426,11 @@ def main():
                     layer = layers[ranks]
                     if ranks > 1:
                         layer.decompose(case)
+                        # decomposePar takes only the start time (the warm-up's end, as
+                        # startFrom latestTime); metalDispersion counts the residue against
+                        # the melt's start, so the ranks need time 0 too.
+                        subprocess.run(["decomposePar", "-case", case, "-fields", "-time", "0"], check=True,
+                                       stdout=subprocess.DEVNULL)
                     start = time.monotonic()
                     steps, cpu_total = melt(case, build_environment(build), layer)
                     report("%s, round %d (from t = %g us)" % (label, round, 1e6 * warm_end), steps, cpu_total,

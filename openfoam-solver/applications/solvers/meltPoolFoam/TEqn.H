@@ -87,10 +87,20 @@
     {
         return fvm::div(rhoCpPhi, T) - fvm::Sp(capacityFlux, T) - fvm::laplacian(kappa, T);
     };
+    // The latent heat the metal flux carries, rho_m L div(alphaPhi f_face),
+    // likewise: with lagTransport that of the liquid fraction the step
+    // starts from, so that an iterate's f does not change the explicit
+    // source the next iterate is solved with.
+    const auto latentTransport = [&]()
+    {
+        return fvc::div(alphaPhi10*rho1*L*fvc::interpolate(liquidFraction));
+    };
     tmp<fvScalarMatrix> lagged;
+    tmp<volScalarField> laggedLatent;
     if (lagTransport)
     {
         lagged = transportOfT();
+        laggedLatent = latentTransport();
     }
 
     scalar change = GREAT;
@@ -129,7 +139,7 @@
           - surfaceLoss.sink(T)
           - rDeltaT*(rho1*L*metal()*(liquidFraction() - slope*meltingTemperature) - latentOld)
           - fvm::Sp(rDeltaT*rho1*L*metal()*slope, T)
-          - fvc::div(alphaPhi10*rho1*L*fvc::interpolate(liquidFraction))
+          - (lagTransport ? tmp<volScalarField>(laggedLatent()) : latentTransport())
           + fvOptions(rhoCp, T)
         );
 
