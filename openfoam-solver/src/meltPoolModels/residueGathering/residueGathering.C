@@ -71,17 +71,16 @@ Foam::tmp<Foam::surfaceScalarField> Foam::residueGathering::flux
             if (front[celli]) steps[celli] = k;
         }
     }
-    scalarList stepsAcross;
-    syncTools::swapBoundaryCellList(mesh_, steps, stepsAcross);
-
-    // How many face neighbours are a step nearer the metal: the cell's
-    // shares.
-    scalarField nearer(a.size(), 0);
+    // Every face between two cells, once: an internal face's owner and
+    // neighbour, or a coupled face's cell and, as nCells + its boundary
+    // index, the cell across (whose values syncTools swaps in).
+    const label nCells = a.size();
+    DynamicList<labelPair> pairs(mesh_.nFaces());
+    DynamicList<label> faces(mesh_.nFaces());
     forAll(neighbour, facei)
     {
-        const label o = owner[facei], n = neighbour[facei];
-        if (steps[n] < steps[o]) nearer[o] += 1;
-        if (steps[o] < steps[n]) nearer[n] += 1;
+        pairs.append(labelPair(owner[facei], neighbour[facei]));
+        faces.append(facei);
     }
     for (const polyPatch& pp : mesh_.boundaryMesh())
     {
@@ -89,16 +88,36 @@ Foam::tmp<Foam::surfaceScalarField> Foam::residueGathering::flux
         {
             forAll(pp, i)
             {
-                const label celli = pp.faceCells()[i];
-                if (stepsAcross[pp.start() + i - nInternal] < steps[celli]) nearer[celli] += 1;
+                pairs.append(labelPair(pp.faceCells()[i], nCells + pp.start() + i - nInternal));
+                faces.append(pp.start() + i);
             }
         }
+    }
+    // A cell list followed by the values of the cells across the coupled faces.
+    const auto withAcross = [&](const scalarField& cellValues)
+    {
+        scalarList across;
+        syncTools::swapBoundaryCellList(mesh_, cellValues, across);
+        scalarField values(cellValues);
+        values.append(across);
+        return values;
+    };
+    const auto local = [nCells](const label c) { return c < nCells; };
+
+    // How many face neighbours are a step nearer the metal: the cell's
+    // shares.
+    const scalarField stepsBoth(withAcross(steps));
+    scalarField nearer(nCells, 0);
+    for (const labelPair& f : pairs)
+    {
+        if (stepsBoth[f.second()] < stepsBoth[f.first()]) nearer[f.first()] += 1;
+        if (local(f.second()) && stepsBoth[f.first()] < stepsBoth[f.second()]) nearer[f.second()] += 1;
     }
 
     // The share of its metal a residue cell (two or more steps from the
     // metal, within reach, its metal molten) gives to each nearer
     // neighbour this step.
-    scalarField share(a.size(), 0);
+    scalarField share(nCells, 0);
     forAll(a, celli)
     {
         if
@@ -110,38 +129,26 @@ Foam::tmp<Foam::surfaceScalarField> Foam::residueGathering::flux
             share[celli] = a[celli]*V[celli]/nearer[celli];
         }
     }
-    scalarList shareAcross;
-    syncTools::swapBoundaryCellList(mesh_, share, shareAcross);
+    const scalarField shareBoth(withAcross(share));
 
-    // The share offered from one side of a face to the other (positive:
-    // from the first cell to the second).
-    const auto offered = [](scalar stepsFrom, scalar shareFrom, scalar stepsTo, scalar shareTo)
+    // The share offered across a face (positive: from its first cell to
+    // its second).
+    const auto offered = [&](const labelPair& f)
     {
-        return (shareFrom > 0 && stepsTo < stepsFrom) ? shareFrom
-             : (shareTo > 0 && stepsFrom < stepsTo) ? -shareTo : 0;
+        const label from = f.first(), to = f.second();
+        return (shareBoth[from] > 0 && stepsBoth[to] < stepsBoth[from]) ? shareBoth[from]
+             : (shareBoth[to] > 0 && stepsBoth[from] < stepsBoth[to]) ? -shareBoth[to] : 0;
     };
 
     // What each cell is offered, and the fraction of it that fits.
-    scalarField inflow(a.size(), 0);
-    forAll(neighbour, facei)
+    scalarField inflow(nCells, 0);
+    for (const labelPair& f : pairs)
     {
-        const label o = owner[facei], n = neighbour[facei];
-        const scalar s = offered(steps[o], share[o], steps[n], share[n]);
-        (s > 0 ? inflow[n] : inflow[o]) += mag(s);
+        const scalar s = offered(f);
+        if (s > 0 && local(f.second())) inflow[f.second()] += s;
+        if (s < 0) inflow[f.first()] -= s;
     }
-    for (const polyPatch& pp : mesh_.boundaryMesh())
-    {
-        if (pp.coupled())
-        {
-            forAll(pp, i)
-            {
-                const label celli = pp.faceCells()[i], bFacei = pp.start() + i - nInternal;
-                const scalar s = offered(steps[celli], share[celli], stepsAcross[bFacei], shareAcross[bFacei]);
-                if (s < 0) inflow[celli] -= s;
-            }
-        }
-    }
-    scalarField accepted(a.size(), 1);
+    scalarField accepted(nCells, 1);
     forAll(a, celli)
     {
         if (inflow[celli] > 0)
@@ -149,8 +156,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::residueGathering::flux
             accepted[celli] = min(1, (1 - a[celli])*V[celli]/inflow[celli]);
         }
     }
-    scalarList acceptedAcross;
-    syncTools::swapBoundaryCellList(mesh_, accepted, acceptedAcross);
+    const scalarField acceptedBoth(withAcross(accepted));
 
     tmp<surfaceScalarField> tflux
     (
@@ -163,32 +169,25 @@ Foam::tmp<Foam::surfaceScalarField> Foam::residueGathering::flux
     );
     surfaceScalarField& phi = tflux.ref();
     const scalar dt = deltaT.value();
+    // What leaves this rank's cells, so that the sum over the ranks counts
+    // a move across a processor face once.
     scalar moved = 0;
-    forAll(neighbour, facei)
+    forAll(pairs, k)
     {
-        const label o = owner[facei], n = neighbour[facei];
-        const scalar s = offered(steps[o], share[o], steps[n], share[n]);
-        const scalar volume = s*(s > 0 ? accepted[n] : accepted[o]);
-        phi[facei] = volume/dt;
-        moved += mag(volume);
-    }
-    forAll(mesh_.boundaryMesh(), patchi)
-    {
-        const polyPatch& pp = mesh_.boundaryMesh()[patchi];
-        if (!pp.coupled())
+        const labelPair& f = pairs[k];
+        const scalar s = offered(f);
+        const scalar volume = s*(s > 0 ? acceptedBoth[f.second()] : acceptedBoth[f.first()]);
+        const label facei = faces[k];
+        if (facei < nInternal)
         {
-            continue;
+            phi[facei] = volume/dt;
+            moved += mag(volume);
         }
-        scalarField& pphi = phi.boundaryFieldRef()[patchi];
-        forAll(pp, i)
+        else
         {
-            const label celli = pp.faceCells()[i], bFacei = pp.start() + i - nInternal;
-            const scalar s = offered(steps[celli], share[celli], stepsAcross[bFacei], shareAcross[bFacei]);
-            const scalar volume = s*(s > 0 ? acceptedAcross[bFacei] : accepted[celli]);
-            pphi[i] = volume/dt;
-            // Each side counts what leaves it, so that the sum over the
-            // ranks counts a face's move once.
-            if (volume > 0) moved += volume;
+            const label patchi = mesh_.boundaryMesh().whichPatch(facei);
+            phi.boundaryFieldRef()[patchi][facei - mesh_.boundaryMesh()[patchi].start()] = volume/dt;
+            moved += max(volume, scalar(0));
         }
     }
     moved_.value() += returnReduce(moved, sumOp<scalar>());
