@@ -16,13 +16,18 @@
 #      (its parameters-run.json without them), continued with the values
 #      its melts ran with (mpirun -np {ranks}, x slabs): the next Allrun
 #      ends the same way; with another decomposition it is refused;
+#   4. a rank of the solver crashed (SIGSEGV) in layer 2's melt after its
+#      0.5 ms write: the same Allrun continues that melt from the write, says so,
+#      and finishes; layer 1's results are run 1's, and the crashed layer's
+#      metal mass and energy balances close within the study's limits
+#      (its figures are another realisation of the melt, as after a kill);
 #
 #     resume_faults.sh disk ROOT BUILD_DIR    (CTest: study.disk_faults)
-#   4. full disk: the copy on a tmpfs with room for little more than it:
+#   5. full disk: the copy on a tmpfs with room for little more than it:
 #      Allrun stops (exit 1) naming the stage and the full file system, and
 #      keeps no half-written output as finished; with the tmpfs made larger
 #      the next Allrun redoes only those and ends with run 1's results;
-#   5. read-only: the copy on a read-only mount: Allrun stops (exit 1)
+#   6. read-only: the copy on a read-only mount: Allrun stops (exit 1)
 #      naming the read-only file system; remounted writable, the next
 #      Allrun ends the same way.
 #      Mounting needs root (or CAP_SYS_ADMIN): without it, exit 77 (skipped).
@@ -109,6 +114,46 @@ PY
         || { echo "started before the launcher: the study did not continue"; tail -n 30 "$work/before-launcher.log"; exit 1; }
     same_results "$work/before-launcher" "started before the launcher"
     echo "started before the launcher: continued with mpirun -np {ranks} on x slabs (another split refused)"
+
+    # 4. The solver crashed after a write.
+    unfinished_copy "$work/crash"
+    rm -rf "$work/crash/layer-02/cfd"
+    case="$work/crash/layer-02/cfd.tmp"
+    setsid "$work/crash/Allrun" > "$work/crash.log" 2>&1 &
+    leader=$!
+    process_tree() { echo "$1"; for child in $(pgrep -P "$1" || true); do process_tree "$child"; done; }
+    solver=""
+    for _ in $(seq 1200); do
+        # The 0.5 ms write is complete once the solver has begun a later step.
+        if [ -d "$case/processor0/0.0005" ] && awk '$1 == "Time" && $2 == "=" && $3 + 0 > 0.0005 { found = 1 } END { exit !found }' \
+                "$case/log.meltPoolFoam" 2> /dev/null; then
+            # One rank of the two (run 1 melts on 2): the launcher ends the other.
+            for pid in $(process_tree "$leader"); do
+                [ "$(cat "/proc/$pid/comm" 2> /dev/null)" = meltPoolFoam ] && solver=$pid
+            done
+            break
+        fi
+        kill -0 "$leader" 2> /dev/null || break
+        sleep 0.5
+    done
+    [ -n "$solver" ] || { kill -KILL $(process_tree "$leader") 2> /dev/null; echo "crash: never saw layer 2's melt past its 0.5 ms write"; cat "$work/crash.log"; exit 1; }
+    kill -SEGV "$solver"
+    wait "$leader" || { echo "crash: the study did not finish"; tail -n 30 "$work/crash.log"; exit 1; }
+    grep -q "meltPoolFoam failed at t = .*; continuing from its write at 0.0005 s" "$work/crash.log" \
+        || { echo "crash: no continuation from the 0.5 ms write reported"; cat "$work/crash.log"; exit 1; }
+    first=$(awk '$1 == "Time" && $2 == "=" { print $3; exit }' "$work/crash/layer-02/cfd/log.meltPoolFoam")
+    python3 -c "import sys; sys.exit(not 0.0005 < float('$first') < 0.0006)" \
+        || { echo "crash: the continued run began at t = $first, not just after 0.0005"; exit 1; }
+    python3 "$root/tests/study/compare_results.py" "$once/results" "$work/crash/results" --layers 1 > /dev/null \
+        || { echo "crash: layer 1's results differ from run 1's"; exit 1; }
+    python3 - "$work/crash/results/layers.csv" << 'PY'
+import csv, sys
+row = [r for r in csv.DictReader(open(sys.argv[1])) if r["layer"] == "2"][0]
+mass, energy = float(row["relativeMetalMassChange"]), float(row["relativeEnergyImbalance"])
+print("crash: layer 2 continued: relative metal mass change %.2e, energy imbalance %.2e" % (mass, energy))
+sys.exit(not (abs(mass) < 5e-3 and abs(energy) < 2e-2))
+PY
+    echo "crash: $(grep -o 'meltPoolFoam failed at t = [^;]*; continuing from its write at [0-9.e-]* s' "$work/crash.log")"
     exit 0
 fi
 
@@ -118,7 +163,7 @@ if ! mount -t tmpfs -o size=1m tmpfs "$mnt" 2> /dev/null; then
 fi
 umount "$mnt"
 
-# 4. The full disk.
+# 5. The full disk.
 unfinished_copy "$work/trimmed"
 size_kb=$(( $(du -sk "$work/trimmed" | cut -f1) + 256 ))
 mount -t tmpfs -o "size=${size_kb}k" tmpfs "$mnt"
@@ -138,7 +183,7 @@ same_results "$mnt/study" "full disk"
 echo "full disk: with space, the next Allrun redid only $rerun and wrote run 1's results"
 umount "$mnt"
 
-# 5. The read-only study directory (root writes to any directory it may
+# 6. The read-only study directory (root writes to any directory it may
 # not, so a read-only bind mount).
 cp -r "$work/trimmed" "$work/readonly"
 mount --bind "$work/readonly" "$mnt"

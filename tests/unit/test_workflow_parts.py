@@ -1,6 +1,6 @@
 """The pure parts of workflow/pbf_study, each against what it promises:
 the studyDict's checks (schema, ranks against the split, the powder
-against the platform), the staging of a stage's output (renamed into
+against the platform), which entries may change while a study runs, the staging of a stage's output (renamed into
 place only when finished; a resumable stage keeps what a kill left), the
 restart bookkeeping of a killed melt (which write it restarts from), the
 seeds of the rakes, the table of a layer's stages, and the cell counts
@@ -15,6 +15,7 @@ import unittest
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 sys.path.insert(0, os.path.join(ROOT, "workflow"))
 from pbf_study import layer, restart, seeds, staging, study_dict  # noqa: E402
+from pbf_study import study as run_study  # noqa: E402
 from pbf_study.geometry import whole_cells  # noqa: E402
 
 
@@ -93,6 +94,37 @@ class StudyDictChecks(unittest.TestCase):
             study_dict.check_powder_fits(study, "system/studyDict")
         study["supply"]["particles"] = math.ceil(1.5 * fill)
         study_dict.check_powder_fits(study, "system/studyDict")
+
+
+class ChangesWhileRunning(unittest.TestCase):
+    """study.check_unchanged: a study continues with the values it started
+    with, but for the band's depth (any time: each layer has its own) and
+    the plate (until a melt has finished: later windows share its bottom)."""
+
+    def record_then(self, change, melted):
+        study = {"mesh": {"grading": {"belowFloor": 5e-4}}, "domain": {"substrate": 7e-4}, "layers": 2,
+                 "launcher": ["mpirun", "-np", "{ranks}"]}
+        with tempfile.TemporaryDirectory() as work:
+            self.assertEqual(run_study.check_unchanged(work, study), [])
+            changed = copy.deepcopy(study)
+            change(changed)
+            result = run_study.check_unchanged(work, changed, melted)
+            self.assertEqual(run_study.check_unchanged(work, changed, melted), [])   # recorded
+            return result
+
+    def test_the_band_may_deepen_after_a_melt(self):
+        deeper = lambda s: s["mesh"]["grading"].update(belowFloor=7e-4)
+        self.assertEqual(self.record_then(deeper, melted=True), ["mesh/grading/belowFloor"])
+
+    def test_the_plate_may_thicken_only_before_a_melt_has_finished(self):
+        thicker = lambda s: s["domain"].update(substrate=9e-4)
+        self.assertEqual(self.record_then(thicker, melted=False), ["domain/substrate"])
+        with self.assertRaisesRegex(study_dict.StudyDictError, r"domain/substrate\).*only until a layer's melt"):
+            self.record_then(thicker, melted=True)
+
+    def test_any_other_change_is_refused(self):
+        with self.assertRaisesRegex(study_dict.StudyDictError, r"changed since this study was started \(layers\)"):
+            self.record_then(lambda s: s.update(layers=3), melted=False)
 
 
 class Staging(unittest.TestCase):

@@ -84,36 +84,72 @@ def melt(layer, tmp, end_time):
 
 
 def solve(layer, tmp, end_time):
-    """meltPoolFoam from the last complete write (0 at first), reconstructed if decomposed."""
+    """meltPoolFoam from the last complete write (0 at first), reconstructed if decomposed.
+
+    A run that fails after it has written a time past the one it started
+    from is started again from that write, in this Allrun: a failure a
+    restart may get past (the default study's first layer stopped at
+    1.18 ms on a floating-point trap in one step that its 1.0 ms write did
+    not reproduce) costs the melt since the last write, not the whole
+    melt. A failure before the next write stops the stage, as does the
+    keyhole leaving the uniform cells (only a new mesh gets past that)."""
     ranks = layer.study["ranks"]
     log = os.path.join(tmp, "log.meltPoolFoam")
     restart = discard_incomplete_writes(tmp, log)
-    if restart > 0:
-        keep_earlier_log(log)
+    while True:
+        if restart > 0 and os.path.exists(log):
+            keep_earlier_log(log)
+        try:
+            run_solver(layer, tmp, log, restart, end_time)
+            break
+        except StageError as failure:
+            keyhole_check(layer, log)
+            failed_at = max([restart] + solver_times(log))
+            written = discard_incomplete_writes(tmp, log)
+            if written <= restart:
+                raise
+            layer.report("meltPoolFoam failed at t = %.6g s; continuing from its write at %.6g s (%s)"
+                         % (failed_at, written, str(failure).splitlines()[0]))
+            restart = written
+    if ranks > 1:
+        run(["reconstructPar", "-case", tmp], os.path.join(tmp, "log.reconstructPar"))
 
+
+def run_solver(layer, tmp, log, restart, end_time):
+    """One run of meltPoolFoam from `restart`, with progress lines."""
     def progress(seconds):
         reached = max([restart] + solver_times(log))
         done = (reached - restart) / (end_time - restart)
         left = clock(seconds * (1 - done) / done) if done > 0 else "unknown"
         layer.report("t = %.4g of %.4g s (%.1f %%), %s in this run, ~%s left at its pace"
                      % (reached, end_time, 100 * reached / end_time, clock(seconds), left))
-    try:
-        run(layer.on_ranks(["meltPoolFoam", "-case", tmp] + (["-parallel"] if ranks > 1 else [])), log,
-            watch=progress, every=layer.progress_seconds)
-    except StageError:
-        with open(log, errors="replace") as file:
-            reached = [line.strip() for line in file if "the keyhole reaches" in line]
-        if reached:
-            g = layer.geometry
-            entries = ("domain/substrate (the plate, now %g m)" % -g.bottom if g.grading is None else
-                       "mesh/grading/belowFloor (the uniform cells under the floor, now %g m) and "
-                       "domain/substrate (the plate, now %g m)" % (g.grading["belowFloor"], -g.bottom))
-            raise StageError("layer %d's keyhole left the uniform cells (log: %s):\n  %s\nIn system/studyDict "
-                             "deepen %s and run ./Allrun again: the finished layers are kept and this melt "
-                             "starts afresh" % (layer.number, log, reached[0], entries))
-        raise
-    if ranks > 1:
-        run(["reconstructPar", "-case", tmp], os.path.join(tmp, "log.reconstructPar"))
+    parallel = ["-parallel"] if layer.study["ranks"] > 1 else []
+    run(layer.on_ranks(["meltPoolFoam", "-case", tmp] + parallel), log,
+        watch=progress, every=layer.progress_seconds)
+
+
+def keyhole_check(layer, log):
+    """A StageError naming the studyDict entries to deepen if the solver
+    stopped because the keyhole left the uniform cells."""
+    with open(log, errors="replace") as file:
+        reached = [line.strip() for line in file if "the keyhole reaches" in line]
+    if not reached:
+        return
+    g = layer.geometry
+    band = g.uniform_band(layer.number)
+    if band is not None and band[0] > g.bottom:
+        advice = ("deepen mesh/grading/belowFloor (the uniform cells under the floor, now %g m) and run "
+                  "./Allrun again: the finished layers are kept and this melt starts afresh"
+                  % g.grading["belowFloor"])
+    elif layer.previous is None:
+        advice = ("thicken domain/substrate (the plate, now %g m)%s and run ./Allrun again: this melt "
+                  "starts afresh" % (-g.bottom, "" if band is None else " and deepen mesh/grading/belowFloor"))
+    else:
+        advice = ("thicken domain/substrate (the plate, now %g m): the uniform cells reach the plate's bottom, "
+                  "which every layer's window shares with the one below, so the study starts again "
+                  "(./Allclean, then ./Allrun)" % -g.bottom)
+    raise StageError("layer %d's keyhole left the uniform cells (log: %s):\n  %s\nIn system/studyDict %s"
+                     % (layer.number, log, reached[0], advice))
 
 
 def metal_volumes(layer):

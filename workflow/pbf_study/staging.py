@@ -7,7 +7,8 @@ and the stage runs again from its start, which gives the same result as an
 uninterrupted run; except in a resumable stage (the melt, which can take
 hours), whose temporary directory is kept after a kill, so that its build
 continues in it (the solver from its last written time); after a failure
-it is kept for inspection (marked FAILED) and the retry starts afresh.
+it is kept for inspection (marked FAILED) and the retry starts afresh
+(the melt itself first tries again from its last write: cfd.solve).
 Each finished stage's wall time is kept beside its output
 (<layer>/wall-times) for the estimates of the time left.
 """

@@ -8,29 +8,48 @@ import time
 from .geometry import Geometry
 from .layer import OPTIONAL, RESUMABLE, STAGE_TABLE, STAGES, Layer
 from .results import summary, write_results
-from .staging import Stage, StageError, clock, full_disk, recorded_times
+from .staging import FAILED, Stage, StageError, clock, full_disk, recorded_times
 from .study_dict import StudyDictError, read_study_dict
 
 PARAMETERS_RUN = "parameters-run.json"   # the parameters the finished stages were run with
 PROGRESS_SECONDS = 600   # a line on a running melt's progress this often (PBF_PROGRESS_SECONDS)
 
 
-def check_unchanged(directory, study):
-    """A study continues only with the parameters it was started with."""
+# Entries that may change while a study runs, with when: each layer has a
+# uniform band of its own, so the band's depth may change for the layers
+# not yet melted (a keyhole that left it stops the melt and names it); the
+# plate's thickness, only until a melt has finished, since every later
+# window starts on the solid of the one below, whose bottom it must share.
+CHANGEABLE = {
+    "mesh/grading/belowFloor": lambda melted: True,
+    "domain/substrate": lambda melted: not melted,
+}
+
+
+def check_unchanged(directory, study, melted=False):
+    """A study continues only with the parameters it was started with, but
+    for CHANGEABLE entries (melted: whether a layer's melt has finished).
+    Returns the entries that changed (and are recorded as the new values)."""
     record = os.path.join(directory, PARAMETERS_RUN)
+    changed = []
     if os.path.exists(record):
         with open(record) as file:
             before = _with_launcher(json.load(file))
-        if before != study:
-            changed = sorted(_differences(before, study))
+        changed = sorted(_differences(before, study))
+        refused = [entry for entry in changed if not CHANGEABLE.get(entry, lambda melted: False)(melted)]
+        if refused:
+            late = [entry for entry in refused if entry in CHANGEABLE]
             raise StudyDictError(
                 "%s: changed since this study was started (%s): its finished layers were run with the "
-                "old values; run ./Allclean to start again, or restore the old values"
-                % (os.path.join(directory, "system", "studyDict"), ", ".join(changed)))
-    else:
+                "old values; run ./Allclean to start again, or restore the old values%s"
+                % (os.path.join(directory, "system", "studyDict"), ", ".join(refused),
+                   "" if not late else " (%s may change only until a layer's melt has finished: every "
+                   "later window starts on the solid of the one below, with its bottom)" % ", ".join(late)))
+    if changed or not os.path.exists(record):
         with open(record + ".tmp", "w") as file:
             json.dump(study, file, indent=1, sort_keys=True)
         os.rename(record + ".tmp", record)
+    return changed
 
 
 def _with_launcher(before):
@@ -57,11 +76,16 @@ def run_study(directory, out=sys.stdout):
     study_dict = os.path.join(directory, "system", "studyDict")
     study = read_study_dict(study_dict)
     geometry = Geometry(study, study_dict)
-    check_unchanged(directory, study)
+    layer_directories = [os.path.join(directory, "layer-%02d" % k) for k in range(1, study["layers"] + 1)]
+    if check_unchanged(directory, study, any(os.path.isdir(os.path.join(d, "cfd")) for d in layer_directories)):
+        # A melt under way was set up with the old mesh: it starts afresh.
+        for d in layer_directories:
+            if os.path.isdir(os.path.join(d, "cfd.tmp")):
+                with open(os.path.join(d, "cfd.tmp", FAILED), "w") as marker:
+                    marker.write("system/studyDict's mesh changed: this melt starts afresh\n")
 
     layers, previous = [], None
-    for k in range(1, study["layers"] + 1):
-        layer_directory = os.path.join(directory, "layer-%02d" % k)
+    for k, layer_directory in enumerate(layer_directories, 1):
         os.makedirs(layer_directory, exist_ok=True)
 
         def report(text, k=k):
