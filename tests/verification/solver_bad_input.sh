@@ -53,7 +53,7 @@ fresh unknown-courant-cells laser-track
 foamDictionary -entry courantCells -add gas "$work/unknown-courant-cells/system/controlDict" > /dev/null
 expect_fatal unknown-courant-cells "courantCells gas: expected all"
 
-# The laser: an unknown model, a missing absorptivity, a beam direction
+# The laser: an unknown model, a missing absorptivity, an unknown absorption model, a beam direction
 # off the mesh axes and a mesh that is not a Cartesian lattice for the column-marching model.
 fresh unknown-laser laser-track
 foamDictionary -entry heatSource -set surfaceGauss "$work/unknown-laser/constant/heatSourceProperties" > /dev/null
@@ -62,6 +62,9 @@ expect_fatal unknown-laser "Unknown heatSource type surfaceGauss"
 fresh missing-absorptivity laser-track
 foamDictionary -entry absorptivity -remove "$work/missing-absorptivity/constant/heatSourceProperties" > /dev/null
 expect_fatal missing-absorptivity "Entry 'absorptivity' not found in dictionary .*heatSourceProperties"
+fresh unknown-absorption laser-track
+foamDictionary -entry absorption -set fresnel "$work/unknown-absorption/constant/heatSourceProperties" > /dev/null
+expect_fatal unknown-absorption "Unknown absorption type fresnel"
 
 # firstHitGaussian on the laser-track case: its coefficients under the new name.
 first_hit() {

@@ -17,17 +17,10 @@ Foam::heatSourceModel::heatSourceModel
     mesh_(mesh),
     dict_(dict),
     coeffs_(dict_.optionalSubDict(type + "Coeffs")),
-    absorptivity_(dict_.get<scalar>("absorptivity")),
+    absorption_(absorptionModel::New(dict_)),
     path_(dict_.get<fileName>("scanPath")),
     absorbedPower_(0)
-{
-    if (absorptivity_ < 0 || absorptivity_ > 1)
-    {
-        FatalIOErrorInFunction(dict_)
-            << "absorptivity " << absorptivity_ << " is not between 0 and 1"
-            << exit(FatalIOError);
-    }
-}
+{}
 
 
 Foam::autoPtr<Foam::heatSourceModel> Foam::heatSourceModel::New(const fvMesh& mesh)
@@ -67,7 +60,7 @@ Foam::tmp<Foam::volScalarField::Internal> Foam::heatSourceModel::powerDensity
 ) const
 {
     const scanPath::exposure beam = path_.exposureBetween(t0, t1);
-    const scalar power = absorptivity_*beam.energy/(t1 - t0);
+    const scalar power = absorption_->absorbedFraction()*beam.energy/(t1 - t0);
     tmp<volScalarField::Internal> tq
     (
         new volScalarField::Internal

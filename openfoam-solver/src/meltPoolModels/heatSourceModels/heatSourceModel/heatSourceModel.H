@@ -8,16 +8,17 @@ Class
 Description
     Run-time selectable laser heat source: given the metal fraction and a
     time, the absorbed power density [W/m^3] in every cell. Every model
-    deposits exactly absorptivity times the beam power of the scan path
-    (zero when the beam is off or finds no metal), whatever the mesh and
-    the shape of the surface: the power density is a model-specific weight
-    normalised by its volume integral. A ray-tracing model is another
-    weight.
+    deposits exactly the absorbed fraction (absorptionModel) of the beam
+    power of the scan path (zero when the beam is off or finds no metal),
+    whatever the mesh and the shape of the surface: the power density is a
+    model-specific weight normalised by its volume integral. A ray-tracing
+    model is another weight.
 
     constant/heatSourceProperties:
 
         heatSource      surfaceGaussian;
-        absorptivity    0.35;       // cite the source in the case
+        absorption      constant;   // absorptionModel
+        absorptivity    0.35;       // constant: cite the source in the case
         scanPath        "<constant>/scanPath";
         surfaceGaussianCoeffs { ... }   // optional: else the model's
                                         // entries at the top level
@@ -34,6 +35,7 @@ Description
 #include "autoPtr.H"
 #include "scanPath.H"
 #include "interfaceWeight.H"
+#include "absorptionModel.H"
 
 namespace Foam
 {
@@ -45,7 +47,7 @@ protected:
     const fvMesh& mesh_;
     const dictionary dict_;
     const dictionary& coeffs_;
-    const scalar absorptivity_;
+    const autoPtr<absorptionModel> absorption_;
     const scanPath path_;
     mutable scalar absorbedPower_;
 
@@ -78,7 +80,6 @@ public:
     virtual ~heatSourceModel() = default;
 
     const scanPath& path() const { return path_; }
-    scalar absorptivity() const { return absorptivity_; }
 
     // Beam radius used by the time-step control [m].
     virtual scalar radius() const = 0;
