@@ -13,7 +13,8 @@
 // Swaminathan (1991): alpha f is linearised about the current f as
 // alpha (f + s (T - T_f(f))), with s = df/dT where the cell changes phase
 // (meltingModel::slope). The iteration stops when no cell's metal liquid
-// fraction (alpha f) changes by more than the tolerance.
+// fraction (alpha f) changes by more than the tolerance, and no cell the
+// last solve took across the solidus or the liquidus is left unlinearised.
 {
     const dictionary& TControls = mesh.solverDict(T.name());
     const scalar liquidFractionTolerance =
@@ -165,6 +166,20 @@
             // Weighted by the metal fraction: the liquid fraction of gas
             // carries no latent heat and must not hold up convergence.
             change = max(change, metal[celli]*mag(updated - liquidFraction[celli]));
+            // A cell that the solve took across the solidus (or the
+            // liquidus) had no slope in the linearisation, so its update
+            // is none: it is not converged until another iteration has
+            // linearised it about the solved temperature (without this
+            // the iteration ended there, the cell's latent heat left to
+            // the next step).
+            if (slope[celli] == 0 && melting.slope(T[celli], liquidFraction[celli]) > 0)
+            {
+                change = max
+                (
+                    change,
+                    metal[celli]*mag(melting.liquidFraction(T[celli]) - liquidFraction[celli])
+                );
+            }
             liquidFraction[celli] = updated;
         }
         reduce(change, maxOp<scalar>());

@@ -91,17 +91,19 @@ Foam::tmp<Foam::volScalarField::Internal> Foam::meltingModel::slope
         )
     );
     scalarField& s = ts.ref().field();
-    const scalar slope = 1/(liquidus_ - solidus_);
     forAll(s, i)
     {
-        const bool melting = f[i] < 1 && T[i] > solidus_;
-        const bool freezing = f[i] > 0 && T[i] < liquidus_;
-        if (melting || freezing)
-        {
-            s[i] = slope;
-        }
+        s[i] = slope(T[i], f[i]);
     }
     return ts;
+}
+
+
+Foam::scalar Foam::meltingModel::slope(const scalar T, const scalar f) const
+{
+    const bool melting = f < 1 && T > solidus_;
+    const bool freezing = f > 0 && T < liquidus_;
+    return melting || freezing ? 1/(liquidus_ - solidus_) : 0;
 }
 
 

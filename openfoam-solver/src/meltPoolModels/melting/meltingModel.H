@@ -66,9 +66,10 @@ public:
     // Temperature of the liquid fraction f on the mushy line.
     scalar temperature(const scalar f) const;
 
-    // Slope df/dT of the linearisation, per cell: 1/(liquidus - solidus)
-    // where the cell is melting or solidifying (its temperature and liquid
-    // fraction disagree, or it is mushy), 0 elsewhere.
+    // Slope df/dT of the linearisation: 1/(liquidus - solidus) where a
+    // cell is melting or solidifying (its temperature and liquid fraction
+    // disagree, or it is mushy), 0 elsewhere; of one cell and per cell.
+    scalar slope(const scalar T, const scalar f) const;
     tmp<volScalarField::Internal> slope
     (
         const volScalarField& T,
