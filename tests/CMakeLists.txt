@@ -9,6 +9,7 @@ add_executable(surface_bridge_unit_tests
     unit/test_foam_dictionary.cpp
     unit/test_height_field_mesh.cpp
     unit/test_height_map.cpp
+    unit/test_cell_lattice.cpp
     unit/test_liggghts_dump.cpp
     unit/test_openfoam_reader.cpp
     unit/test_repose_angle.cpp

@@ -112,10 +112,7 @@ std::string logExcerpt(const fs::path& logFile)
 
 std::string where(const CartesianGrid& grid, std::size_t cell)
 {
-    const auto nx = static_cast<std::size_t>(grid.cells(0)), ny = static_cast<std::size_t>(grid.cells(1));
-    const std::array<std::int64_t, 3> index{static_cast<std::int64_t>(cell % nx),
-                                            static_cast<std::int64_t>((cell / nx) % ny),
-                                            static_cast<std::int64_t>(cell / (nx * ny))};
+    const std::array<std::int64_t, 3> index = grid.cellOf(static_cast<std::int64_t>(cell));
     Eigen::Vector3d centre;
     for (int axis = 0; axis < 3; ++axis)
         centre[axis] = grid.node(axis, index[axis]) + 0.5 * grid.width(axis, index[axis]);
@@ -171,7 +168,7 @@ SolidMetal solidMetal(const std::vector<double>& alpha, const std::vector<double
             metal.maxLiquidFraction = liquidMetal;
             mostLiquid = cell;
         }
-        metal.volume += alpha[cell] * grid.cellVolume(static_cast<std::int64_t>(cell) / (grid.cells(0) * grid.cells(1)));
+        metal.volume += alpha[cell] * grid.cellVolume(grid.cellOf(static_cast<std::int64_t>(cell))[2]);
     }
     if (liquidCells > 0)
         throw InputError("the metal of " + atTime + " is still liquid: " + std::to_string(liquidCells)

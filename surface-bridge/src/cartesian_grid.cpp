@@ -37,6 +37,47 @@ std::vector<double> uniformNodes(double from, double cellSize, std::int64_t cell
     return nodes;
 }
 
+// Uniform nodes along x and y, and along z unless zNodes are given (checked
+// to run from the bottom to the top).
+std::array<std::vector<double>, 3> gridNodes(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper,
+                                             double cellSize, std::vector<double> zNodes)
+{
+    if (!(cellSize > 0.0) || !std::isfinite(cellSize))
+        throw InputError("the cell size must be a positive number");
+    std::array<std::vector<double>, 3> nodes;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+        const std::string what = std::string("the domain's ") + "xyz"[axis] + " extent";
+        if (axis == 2 && !zNodes.empty())
+            continue;
+        nodes[axis] = uniformNodes(lower[axis], cellSize, wholeCells(lower[axis], upper[axis], cellSize, what));
+    }
+    if (zNodes.empty())
+        return nodes;
+    const double tolerance = 1e-9 * cellSize;
+    if (zNodes.size() < 2 || std::abs(zNodes.front() - lower.z()) > tolerance
+        || std::abs(zNodes.back() - upper.z()) > tolerance)
+    {
+        std::ostringstream message;
+        message << "the z nodes must run from the domain's bottom " << lower.z() << " m to its top "
+                << upper.z() << " m; got " << zNodes.size() << " nodes from " << zNodes.front() << " to "
+                << zNodes.back() << " m";
+        throw InputError(message.str());
+    }
+    zNodes.front() = lower.z();
+    zNodes.back() = upper.z();
+    nodes[2] = std::move(zNodes);
+    return nodes;
+}
+
+std::array<Beyond, 6> sides(const std::array<bool, 3>& periodic)
+{
+    std::array<Beyond, 6> beyond;
+    for (int side = 0; side < 6; ++side)
+        beyond[side] = periodic[side / 2] ? Beyond::periodic : Beyond::hold;
+    return beyond;
+}
+
 // Widths of the cells of a graded zone of this length, the first one next to
 // the band.
 std::vector<double> zoneWidths(double length, double cellSize, const ZGrading& grading, const char* side)
@@ -80,41 +121,11 @@ CartesianGrid::CartesianGrid(const Eigen::Vector3d& lower, const Eigen::Vector3d
 
 CartesianGrid::CartesianGrid(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper, double cellSize,
                              const std::array<bool, 3>& periodic, std::vector<double> zNodes)
-    : cellSize_(cellSize), periodic_(periodic)
+    : CellLattice(gridNodes(lower, upper, cellSize, std::move(zNodes)), 1e-9 * cellSize, sides(periodic)),
+      cellSize_(cellSize)
 {
-    if (!(cellSize > 0.0) || !std::isfinite(cellSize))
-        throw InputError("the cell size must be a positive number");
-    for (int axis = 0; axis < 3; ++axis)
-    {
-        const std::string what = std::string("the domain's ") + "xyz"[axis] + " extent";
-        if (axis == 2 && !zNodes.empty())
-            continue;
-        nodes_[axis] = uniformNodes(lower[axis], cellSize, wholeCells(lower[axis], upper[axis], cellSize, what));
-    }
-    if (zNodes.empty())
-        return;
-    const double tolerance = 1e-9 * cellSize;
-    if (zNodes.size() < 2 || std::abs(zNodes.front() - lower.z()) > tolerance
-        || std::abs(zNodes.back() - upper.z()) > tolerance
-        || std::adjacent_find(zNodes.begin(), zNodes.end(), std::greater_equal<double>()) != zNodes.end())
-    {
-        std::ostringstream message;
-        message << "the z nodes must rise from the domain's bottom " << lower.z() << " m to its top "
-                << upper.z() << " m; got " << zNodes.size() << " nodes from " << zNodes.front() << " to "
-                << zNodes.back() << " m";
-        throw InputError(message.str());
-    }
-    zNodes.front() = lower.z();
-    zNodes.back() = upper.z();
-    nodes_[2] = std::move(zNodes);
     for (std::int64_t k = 0; k < cells(2); ++k)
-        graded_ = graded_ || std::abs(width(2, k) - cellSize) > tolerance;
-}
-
-std::int64_t CartesianGrid::cellAt(int axis, double coordinate) const
-{
-    const std::vector<double>& n = nodes_[axis];
-    return static_cast<std::int64_t>(std::upper_bound(n.begin(), n.end(), coordinate) - n.begin()) - 1;
+        graded_ = graded_ || std::abs(width(2, k) - cellSize) > tolerance();
 }
 
 std::vector<double> gradedZNodes(double bottom, double top, double cellSize, const ZGrading& grading)

@@ -27,10 +27,9 @@ struct Patch
 // runs, as indices of z nodes.
 std::vector<std::int64_t> blockLevels(const CartesianGrid& grid)
 {
-    std::vector<std::int64_t> levels{0};
-    const double tolerance = 1e-9 * grid.cellSize();
-    for (std::int64_t k = 1; k < grid.cells(2); ++k)
-        if (std::abs(grid.width(2, k) - grid.width(2, k - 1)) > tolerance)
+    std::vector<std::int64_t> levels;
+    for (std::int64_t k = 0; k < grid.cells(2); ++k)
+        if (grid.runFirst(2, k) == k)
             levels.push_back(k);
     levels.push_back(grid.cells(2));
     return levels;

@@ -244,12 +244,9 @@ double dropResidue(const CartesianGrid& grid, std::vector<double>& alpha, const 
                     {
                         std::array<std::int64_t, 3> next = at;
                         next[axis] += step;
-                        if (next[axis] < 0 || next[axis] >= n[axis])
-                        {
-                            if (!grid.periodic(axis))
-                                continue;
-                            next[axis] = (next[axis] + n[axis]) % n[axis];
-                        }
+                        if ((next[axis] < 0 || next[axis] >= n[axis]) && !grid.periodic(axis))
+                            continue;
+                        next[axis] = grid.wrap(next[axis], axis);
                         if (alpha[grid.cellIndex(next[0], next[1], next[2])] > 0.5)
                         {
                             attached = true;
@@ -259,11 +256,10 @@ double dropResidue(const CartesianGrid& grid, std::vector<double>& alpha, const 
                 if (!attached)
                     detached.push_back(cell);
             }
-    const auto layerCells = n[0] * n[1];
     double removed = 0.0;
     for (const std::int64_t cell : detached)
     {
-        removed += alpha[cell] * grid.cellVolume(cell / layerCells);
+        removed += alpha[cell] * grid.cellVolume(grid.cellOf(cell)[2]);
         alpha[cell] = 0.0;
     }
     return removed;

@@ -1,10 +1,11 @@
-// The CFD domain: a box of axis-aligned cells on a lattice (the tensor product
-// of one list of node coordinates per axis), numbered as blockMesh numbers the
-// cells of blocks stacked along z (x fastest, then y, then z). Along x and y
-// the cells are uniform; along z they are uniform too, or graded: a band of
+// The CFD domain the bridge writes: a lattice (cell_lattice.hpp) of cells
+// uniform along x and y, and along z uniform too or graded: a band of
 // uniform cells where metal can melt, move or land, coarser cells below and
-// above it (gradedNodes).
+// above it (gradedZNodes). Periodic directions are cyclic on both sides, the
+// others held.
 #pragma once
+
+#include "surface_bridge/cell_lattice.hpp"
 
 #include <Eigen/Core>
 
@@ -14,7 +15,7 @@
 
 namespace surface_bridge {
 
-class CartesianGrid
+class CartesianGrid : public CellLattice
 {
 public:
     // Uniform cubic cells. Throws InputError unless the bounds are a whole
@@ -26,38 +27,18 @@ public:
     CartesianGrid(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper, double cellSize,
                   const std::array<bool, 3>& periodic, std::vector<double> zNodes);
 
-    Eigen::Vector3d lower() const { return {nodes_[0].front(), nodes_[1].front(), nodes_[2].front()}; }
-    Eigen::Vector3d upper() const { return {nodes_[0].back(), nodes_[1].back(), nodes_[2].back()}; }
+    Eigen::Vector3d lower() const { return {node(0, 0), node(1, 0), node(2, 0)}; }
+    Eigen::Vector3d upper() const { return {nodes(0).back(), nodes(1).back(), nodes(2).back()}; }
     // The cell size along x and y, and of the uniform cells along z.
     double cellSize() const { return cellSize_; }
-    std::int64_t cells(int axis) const { return static_cast<std::int64_t>(nodes_[axis].size()) - 1; }
-    std::int64_t cellCount() const { return cells(0) * cells(1) * cells(2); }
-    bool periodic(int axis) const { return periodic_[axis]; }
-    double extent(int axis) const { return nodes_[axis].back() - nodes_[axis].front(); }
+    double extent(int axis) const { return nodes(axis).back() - nodes(axis).front(); }
     // Whether the z nodes are other than those of uniform cells.
     bool graded() const { return graded_; }
-
-    double node(int axis, std::int64_t index) const { return nodes_[axis][index]; }
-    const std::vector<double>& nodes(int axis) const { return nodes_[axis]; }
-    double width(int axis, std::int64_t index) const
-    {
-        return nodes_[axis][index + 1] - nodes_[axis][index];
-    }
     // Volume of each cell of horizontal layer k.
     double cellVolume(std::int64_t k) const { return cellSize_ * cellSize_ * width(2, k); }
-    // The index of the cell whose [node(i), node(i + 1)) holds the
-    // coordinate: -1 below the grid, cells(axis) above it.
-    std::int64_t cellAt(int axis, double coordinate) const;
-
-    std::int64_t cellIndex(std::int64_t i, std::int64_t j, std::int64_t k) const
-    {
-        return i + cells(0) * (j + cells(1) * k);
-    }
 
 private:
     double cellSize_;
-    std::array<std::vector<double>, 3> nodes_;
-    std::array<bool, 3> periodic_;
     bool graded_ = false;
 };
 

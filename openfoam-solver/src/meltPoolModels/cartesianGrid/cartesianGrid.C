@@ -9,50 +9,28 @@
 #include "symmetryPlanePolyPatch.H"
 #include "symmetryPolyPatch.H"
 
-#include <algorithm>
 
 
 namespace
 {
 
-// The values of a sorted list, those within tol of the one before dropped.
-Foam::scalarList distinct(Foam::List<Foam::scalar> values, const Foam::scalar tol)
-{
-    Foam::sort(values);
-    Foam::DynamicList<Foam::scalar> kept(values.size());
-    for (const Foam::scalar v : values)
-    {
-        if (kept.empty() || v - kept.last() > tol) kept.append(v);
-    }
-    return Foam::scalarList(std::move(kept));
-}
+using surface_bridge::Beyond;
+using surface_bridge::Box;
 
-}
-
-
-Foam::cartesianGrid::cartesianGrid
+// The box of every cell of this rank, stopping unless each is an
+// axis-aligned box of 6 faces and 8 points.
+std::vector<Box> axisAlignedBoxes
 (
-    const fvMesh& mesh,
-    const string& entry,
-    const string& instead
+    const Foam::fvMesh& mesh,
+    const Foam::string& entry,
+    const Foam::string& instead
 )
-:
-    n_(1),
-    nodes_(),
-    runFirst_(),
-    runLast_(),
-    active_(false),
-    side_(side::hold),
-    gridIndex_(mesh.nCells()),
-    boxes_(Pstream::nProcs())
 {
+    using namespace Foam;
     const pointField& points = mesh.points();
-    const boundBox bb(points, true);
     const labelListList& cellPoints = mesh.cellPoints();
     const cellList& cells = mesh.cells();
-
-    scalar spanMin = GREAT;
-    List<boundBox> cellBoxes(mesh.nCells());
+    std::vector<Box> boxes(mesh.nCells());
     label notBox = -1;
     forAll(cells, celli)
     {
@@ -79,8 +57,11 @@ Foam::cartesianGrid::cartesianGrid
                 }
             }
         }
-        cellBoxes[celli] = cb;
-        spanMin = min(spanMin, cmptMin(span));
+        for (direction d = 0; d < 3; ++d)
+        {
+            boxes[celli].lower[d] = cb.min()[d];
+            boxes[celli].upper[d] = cb.max()[d];
+        }
     }
     if (returnReduce(notBox >= 0, orOp<bool>()))
     {
@@ -91,91 +72,71 @@ Foam::cartesianGrid::cartesianGrid
             << " is not an axis-aligned box: use " << instead.c_str()
             << exit(FatalError);
     }
-    reduce(spanMin, minOp<scalar>());
-    const scalar tol = 1e-6*spanMin;
+    return boxes;
+}
 
-    // The nodes of each direction: the distinct faces of the cells, of all ranks.
-    const Vector<label> solutionD(mesh.solutionD());
+
+// The distance below which two coordinates are one: 1e-6 of the smallest
+// extent of any cell of any rank.
+Foam::scalar nodeTolerance(const std::vector<Box>& boxes)
+{
+    using namespace Foam;
+    scalar spanMin = GREAT;
+    for (const Box& box : boxes)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            spanMin = min(spanMin, box.upper[d] - box.lower[d]);
+        }
+    }
+    return 1e-6*returnReduce(spanMin, minOp<scalar>());
+}
+
+
+// The nodes of each direction: the distinct faces of the cells, of all ranks.
+std::array<std::vector<double>, 3> latticeNodes
+(
+    const std::vector<Box>& boxes,
+    const Foam::scalar tol
+)
+{
+    using namespace Foam;
+    std::array<std::vector<double>, 3> nodes;
     for (direction d = 0; d < 3; ++d)
     {
-        List<scalar> faces(2*cellBoxes.size());
-        forAll(cellBoxes, celli)
+        std::vector<double> faces;
+        faces.reserve(2*boxes.size());
+        for (const Box& box : boxes)
         {
-            faces[2*celli] = cellBoxes[celli].min()[d];
-            faces[2*celli + 1] = cellBoxes[celli].max()[d];
+            faces.push_back(box.lower[d]);
+            faces.push_back(box.upper[d]);
         }
+        const std::vector<double> local(surface_bridge::distinctCoordinates(faces, tol));
         List<scalarList> all(Pstream::nProcs());
-        all[Pstream::myProcNo()] = distinct(faces, tol);
+        all[Pstream::myProcNo()] = scalarList(local.begin(), local.end());
         Pstream::gatherList(all);
         Pstream::scatterList(all);
-        nodes_[d] = distinct(ListListOps::combine<scalarList>(all, accessOp<scalarList>()), tol);
-        n_[d] = nodes_[d].size() - 1;
-        active_[d] = solutionD[d] > 0;
+        const scalarList combined(ListListOps::combine<scalarList>(all, accessOp<scalarList>()));
+        nodes[d] = surface_bridge::distinctCoordinates
+        (
+            std::vector<double>(combined.begin(), combined.end()),
+            tol
+        );
+    }
+    return nodes;
+}
 
-        // The runs of equal widths along d.
-        runFirst_[d].setSize(n_[d]);
-        runLast_[d].setSize(n_[d]);
-        for (label i = 0; i < n_[d]; ++i)
-        {
-            const bool sameAsBefore = i > 0 && mag(width(d, i) - width(d, i - 1)) < tol;
-            runFirst_[d][i] = sameAsBefore ? runFirst_[d][i - 1] : i;
-        }
-        for (label i = n_[d] - 1; i >= 0; --i)
-        {
-            const bool sameAsNext = i + 1 < n_[d] && mag(width(d, i) - width(d, i + 1)) < tol;
-            runLast_[d][i] = sameAsNext ? runLast_[d][i + 1] : i;
-        }
-    }
-    if (returnReduce(mesh.nCells(), sumOp<label>()) != size())
-    {
-        FatalErrorInFunction
-            << "Entry " << entry.c_str() << " needs a Cartesian lattice mesh filling its"
-            << " bounding box (" << n_[0] << " x " << n_[1] << " x " << n_[2]
-            << " cells on its faces' coordinates), but it has "
-            << returnReduce(mesh.nCells(), sumOp<label>())
-            << " cells: use " << instead.c_str() << exit(FatalError);
-    }
 
-    FixedList<label, 6>& box = boxes_[Pstream::myProcNo()];
-    for (direction d = 0; d < 3; ++d)
-    {
-        box[d] = labelMax;
-        box[3 + d] = -1;
-    }
-    label offGrid = -1;
-    forAll(cellBoxes, celli)
-    {
-        FixedList<label, 3> ijk;
-        for (direction d = 0; d < 3; ++d)
-        {
-            const scalarList& x = nodes_[d];
-            const scalar lo = cellBoxes[celli].min()[d], hi = cellBoxes[celli].max()[d];
-            ijk[d] = label(std::lower_bound(x.begin(), x.end(), lo - tol) - x.begin());
-            if (ijk[d] >= n_[d] || mag(x[ijk[d]] - lo) > tol || mag(x[ijk[d] + 1] - hi) > tol)
-            {
-                offGrid = celli;
-                ijk[d] = 0;
-            }
-        }
-        gridIndex_[celli] = ijk[0] + n_[0]*(ijk[1] + n_[1]*ijk[2]);
-        for (direction d = 0; d < 3; ++d)
-        {
-            box[d] = min(box[d], ijk[d]);
-            box[3 + d] = max(box[3 + d], ijk[d]);
-        }
-    }
-    Pstream::gatherList(boxes_);
-    Pstream::scatterList(boxes_);
-    if (returnReduce(offGrid >= 0, orOp<bool>()))
-    {
-        FatalErrorInFunction
-            << "Entry " << entry.c_str() << " needs a Cartesian lattice mesh, but a cell"
-            << " spans more than one interval of its faces' coordinates: use "
-            << instead.c_str() << exit(FatalError);
-    }
-
-    // What lies beyond each side: the patch types of its faces, counted
-    // over all ranks (processor faces are inside the grid).
+// What lies beyond each side: the patch types of its faces, counted over
+// all ranks (processor faces are inside the grid).
+std::array<Beyond, 6> sidesBeyond
+(
+    const Foam::fvMesh& mesh,
+    const std::array<std::vector<double>, 3>& nodes
+)
+{
+    using namespace Foam;
+    const boundBox bb(mesh.points(), true);
     labelList hold(6, 0), mirror(6, 0), periodic(6, 0);
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
     forAll(patches, patchi)
@@ -202,8 +163,9 @@ Foam::cartesianGrid::cartesianGrid
         {
             for (direction d = 0; d < 3; ++d)
             {
-                if (mag(c[d] - bb.min()[d]) < 1e-3*width(d, 0)) ++(*kind)[2*d];
-                if (mag(c[d] - bb.max()[d]) < 1e-3*width(d, n_[d] - 1)) ++(*kind)[2*d + 1];
+                const std::vector<double>& x = nodes[d];
+                if (mag(c[d] - bb.min()[d]) < 1e-3*(x[1] - x[0])) ++(*kind)[2*d];
+                if (mag(c[d] - bb.max()[d]) < 1e-3*(x.back() - x[x.size() - 2])) ++(*kind)[2*d + 1];
             }
         }
     }
@@ -212,89 +174,143 @@ Foam::cartesianGrid::cartesianGrid
         Pstream::listCombineGather(*kind, plusEqOp<label>());
         Pstream::listCombineScatter(*kind);
     }
+    std::array<Beyond, 6> beyond;
+    for (label s = 0; s < 6; ++s)
+    {
+        beyond[s] =
+            (periodic[s] > 0 && hold[s] == 0 && mirror[s] == 0) ? Beyond::periodic
+          : (mirror[s] > 0 && hold[s] == 0 && periodic[s] == 0) ? Beyond::mirror
+          : Beyond::hold;
+    }
+    return beyond;
+}
+
+
+surface_bridge::CellLattice meshLattice(const Foam::fvMesh& mesh, const std::vector<Box>& boxes)
+{
+    const Foam::scalar tol = nodeTolerance(boxes);
+    std::array<std::vector<double>, 3> nodes(latticeNodes(boxes, tol));
+    const std::array<Beyond, 6> sides(sidesBeyond(mesh, nodes));
+    return surface_bridge::CellLattice(std::move(nodes), tol, sides);
+}
+
+
+// One line of the log: the cells, their widths and the sides.
+void report(const surface_bridge::CellLattice& lattice, const Foam::string& entry)
+{
+    using namespace Foam;
     const char* const names[] = {"held", "mirrored", "periodic"};
-    Info<< "Cartesian grid of " << n_[0] << " x " << n_[1] << " x " << n_[2] << " cells of";
+    Info<< "Cartesian grid of " << lattice.cells(0) << " x " << lattice.cells(1) << " x "
+        << lattice.cells(2) << " cells of";
     for (direction d = 0; d < 3; ++d)
     {
         scalar wMin = GREAT, wMax = 0;
-        for (label i = 0; i < n_[d]; ++i)
+        for (label i = 0; i < lattice.cells(d); ++i)
         {
-            wMin = min(wMin, width(d, i));
-            wMax = max(wMax, width(d, i));
+            wMin = min(wMin, lattice.width(d, i));
+            wMax = max(wMax, lattice.width(d, i));
         }
         Info<< (d ? " x " : " ") << wMin;
-        if (wMax - wMin > tol) Info<< ".." << wMax;
+        if (wMax - wMin > lattice.tolerance()) Info<< ".." << wMax;
     }
     Info<< " m for entry " << entry.c_str() << "; sides";
     for (label s = 0; s < 6; ++s)
     {
-        side_[s] =
-            (periodic[s] > 0 && hold[s] == 0 && mirror[s] == 0) ? side::periodic
-          : (mirror[s] > 0 && hold[s] == 0 && periodic[s] == 0) ? side::mirror
-          : side::hold;
         Info<< ' ' << "xyz"[s/2] << (s % 2 ? "max " : "min ")
-            << names[static_cast<int>(side_[s])];
+            << names[static_cast<int>(lattice.beyond(s/2, s % 2))];
     }
     Info<< endl;
 }
 
+}
 
-bool Foam::cartesianGrid::uniformAround
+
+Foam::cartesianGrid::cartesianGrid
 (
-    const FixedList<label, 3>& c,
-    const label reach
-) const
+    const fvMesh& mesh,
+    const string& entry,
+    const string& instead
+)
+:
+    cartesianGrid(mesh, axisAlignedBoxes(mesh, entry, instead), entry, instead)
+{}
+
+
+Foam::cartesianGrid::cartesianGrid
+(
+    const fvMesh& mesh,
+    const std::vector<surface_bridge::Box>& cellBoxes,
+    const string& entry,
+    const string& instead
+)
+:
+    lattice_(meshLattice(mesh, cellBoxes)),
+    active_(false),
+    gridIndex_(),
+    boxes_(Pstream::nProcs())
 {
+    const Vector<label> solutionD(mesh.solutionD());
     for (direction d = 0; d < 3; ++d)
     {
-        if (!active_[d]) continue;
-        const label first = runFirst_[d][c[d]], last = runLast_[d][c[d]];
-        if (first == 0 && last == n_[d] - 1) continue;      // the whole line
-        // Beyond a held or mirrored side lie copies of the cells inside;
-        // beyond a periodic one, the other end's cells (not in this run).
-        const label lo = c[d] - reach, hi = c[d] + reach;
-        const bool loInside = side_[2*d] == side::periodic ? lo >= first : max(lo, label(0)) >= first;
-        const bool hiInside = side_[2*d + 1] == side::periodic ? hi <= last : min(hi, n_[d] - 1) <= last;
-        if (!loInside || !hiInside) return false;
+        active_[d] = solutionD[d] > 0;
     }
-    return true;
+    indexCells(cellBoxes, entry, instead);
+    report(lattice_, entry);
 }
 
 
-Foam::label Foam::cartesianGrid::wrap(const label i, const direction d) const
+void Foam::cartesianGrid::indexCells
+(
+    const std::vector<surface_bridge::Box>& cellBoxes,
+    const string& entry,
+    const string& instead
+)
 {
-    const label n = n_[d];
-    if (i >= 0 && i < n)
+    const label nCells = returnReduce(label(cellBoxes.size()), sumOp<label>());
+    if (nCells != size())
     {
-        return i;
+        FatalErrorInFunction
+            << "Entry " << entry.c_str() << " needs a Cartesian lattice mesh filling its"
+            << " bounding box (" << n(0) << " x " << n(1) << " x " << n(2)
+            << " cells on its faces' coordinates), but it has " << nCells
+            << " cells: use " << instead.c_str() << exit(FatalError);
     }
-    switch (side_[2*d + (i < 0 ? 0 : 1)])
+    std::string offGrid;
+    std::vector<surface_bridge::CellLattice::Index> indices;
+    try
     {
-        case side::periodic:
-        {
-            const label j = i % n;
-            return j < 0 ? j + n : j;
-        }
-        case side::mirror:
-        {
-            // Mirrored about the boundary face: -1 -> 0, n -> n - 1.
-            label j = i % (2*n);
-            if (j < 0) j += 2*n;
-            return j < n ? j : 2*n - 1 - j;
-        }
-        default:
-            return i < 0 ? 0 : n - 1;
+        indices = lattice_.cellIndices(cellBoxes);
     }
-}
+    catch (const surface_bridge::InputError& e)
+    {
+        offGrid = e.what();
+    }
+    if (returnReduce(!offGrid.empty(), orOp<bool>()))
+    {
+        FatalErrorInFunction
+            << "Entry " << entry.c_str() << " needs a Cartesian lattice mesh, but "
+            << (offGrid.empty() ? std::string("a cell of another rank is not one of its cells") : offGrid)
+            << ": use " << instead.c_str() << exit(FatalError);
+    }
 
-
-Foam::FixedList<Foam::label, 3> Foam::cartesianGrid::ijk(const label g) const
-{
-    FixedList<label, 3> c;
-    c[0] = g % n_[0];
-    c[1] = (g/n_[0]) % n_[1];
-    c[2] = g/(n_[0]*n_[1]);
-    return c;
+    gridIndex_ = labelList(indices.begin(), indices.end());
+    FixedList<label, 6>& box = boxes_[Pstream::myProcNo()];
+    for (direction d = 0; d < 3; ++d)
+    {
+        box[d] = labelMax;
+        box[3 + d] = -1;
+    }
+    for (const label g : gridIndex_)
+    {
+        const FixedList<label, 3> c(ijk(g));
+        for (direction d = 0; d < 3; ++d)
+        {
+            box[d] = min(box[d], c[d]);
+            box[3 + d] = max(box[3 + d], c[d]);
+        }
+    }
+    Pstream::gatherList(boxes_);
+    Pstream::scatterList(boxes_);
 }
 
 
@@ -310,13 +326,13 @@ bool Foam::cartesianGrid::within
     {
         const label lo = box[d] - reach[d], hi = box[3 + d] + reach[d];
         if (box[d] > box[3 + d]) return false;      // a rank without cells
-        if (hi - lo + 1 >= n_[d]) continue;         // the whole grid line
+        if (hi - lo + 1 >= n(d)) continue;          // the whole grid line
         // Beyond a held or mirrored side lie copies of cells inside the
         // range already; beyond a periodic one, the other end's cells.
         const bool inRange =
             (lo <= c[d] && c[d] <= hi)
-         || (side_[2*d] == side::periodic && lo <= c[d] - n_[d])
-         || (side_[2*d + 1] == side::periodic && c[d] + n_[d] <= hi);
+         || (periodicBeyond(d, false) && lo <= c[d] - n(d))
+         || (periodicBeyond(d, true) && c[d] + n(d) <= hi);
         if (!inRange) return false;
     }
     return true;
@@ -328,12 +344,11 @@ Foam::labelList Foam::cartesianGrid::around(const direction d, const label reach
     const FixedList<label, 6>& box = boxes_[Pstream::myProcNo()];
     if (box[d] > box[3 + d]) return labelList();
     const label lo = box[d] - reach, hi = box[3 + d] + reach;
-    if (hi - lo + 1 >= n_[d]) return identity(n_[d]);
+    if (hi - lo + 1 >= n(d)) return identity(n(d));
     DynamicList<label> indices(hi - lo + 1);
     for (label i = lo; i <= hi; ++i)
     {
-        const bool periodicBeyond = side_[2*d + (i < 0 ? 0 : 1)] == side::periodic;
-        if ((i >= 0 && i < n_[d]) || periodicBeyond)
+        if ((i >= 0 && i < n(d)) || periodicBeyond(d, i >= 0))
         {
             indices.append(wrap(i, d));
         }
@@ -350,7 +365,7 @@ Foam::labelList Foam::cartesianGrid::cellsAround(const FixedList<label, 3>& reac
     for (const label kk : k)
         for (const label jj : j)
             for (const label ii : i)
-                cells[count++] = ii + n_[0]*(jj + n_[1]*kk);
+                cells[count++] = label(lattice_.cellIndex(ii, jj, kk));
     return cells;
 }
 

@@ -13,7 +13,12 @@ Description
     bounding box, the cells of a direction in rows on one list of node
     coordinates (the tensor product of three lists), of one size or graded
     (the bridge grades z: uniform cells where metal can melt, move or
-    land, coarser ones below and above).
+    land, coarser ones below and above). What a lattice is, how its cells
+    are numbered, sized, wrapped and found from their boxes, is the
+    bridge's surface_bridge::CellLattice (surface-bridge/include/
+    surface_bridge/cell_lattice.hpp), the one definition for the bridge
+    that writes the mesh and this class that reads it; this class adds
+    what the mesh and the ranks bring.
 
     Constructed from a mesh, it checks that the mesh is one (every cell an
     axis-aligned box of 6 faces and 8 points spanning one interval of
@@ -42,6 +47,8 @@ Description
 #include "fvMesh.H"
 #include "FixedList.H"
 
+#include "surface_bridge/cell_lattice.hpp"
+
 #include <array>
 #include <map>
 
@@ -50,21 +57,8 @@ namespace Foam
 
 class cartesianGrid
 {
-public:
-
-    // What lies beyond a side of the grid.
-    enum class side { hold, mirror, periodic };
-
-private:
-
-    FixedList<label, 3> n_;         // cells per direction
-    FixedList<scalarList, 3> nodes_;    // n + 1 coordinates per direction
-    // Per direction and cell index: the first and last index of the run
-    // of cells of its width that holds it.
-    FixedList<labelList, 3> runFirst_;
-    FixedList<labelList, 3> runLast_;
+    surface_bridge::CellLattice lattice_;
     FixedList<bool, 3> active_;     // not empty
-    FixedList<side, 6> side_;       // 2 d + 0 at the minimum, + 1 at the maximum
     labelList gridIndex_;           // of every local cell
     // Every rank's cells lie in its box: (lo, hi) per direction, the
     // indices lo[d] <= i[d] <= hi[d] (lo > hi: a rank without cells).
@@ -79,10 +73,32 @@ private:
     };
     mutable std::map<std::array<label, 3>, exchange> exchanges_;
 
+    // From the boxes of this rank's cells (axisAlignedBoxes).
+    cartesianGrid
+    (
+        const fvMesh& mesh,
+        const std::vector<surface_bridge::Box>& cellBoxes,
+        const string& entry,
+        const string& instead
+    );
+
+    // gridIndex_ and boxes_, stopping unless the cells fill the lattice.
+    void indexCells
+    (
+        const std::vector<surface_bridge::Box>& cellBoxes,
+        const string& entry,
+        const string& instead
+    );
+
     // Whether cell (i, j, k) lies within reach of rank proc's cells.
     bool within(const FixedList<label, 3>& c, const label proc, const FixedList<label, 3>& reach) const;
 
     const exchange& exchangeFor(const FixedList<label, 3>& reach) const;
+
+    bool periodicBeyond(const direction d, const bool atMax) const
+    {
+        return lattice_.beyond(d, atMax) == surface_bridge::Beyond::periodic;
+    }
 
 public:
 
@@ -90,35 +106,38 @@ public:
     // heightFunction' in <file>"; `instead` is what the message suggests.
     cartesianGrid(const fvMesh& mesh, const string& entry, const string& instead);
 
-    label n(const direction d) const { return n_[d]; }
+    label n(const direction d) const { return label(lattice_.cells(d)); }
     // The size along d of the cells of index i along d.
-    scalar width(const direction d, const label i) const
-    {
-        return nodes_[d][i + 1] - nodes_[d][i];
-    }
-    // Whether the cells within reach of cell c (in every active direction,
-    // as wrap() brings them into the grid) have c's size along each
+    scalar width(const direction d, const label i) const { return lattice_.width(d, i); }
+    // Whether the cells within reach of cell c (in every direction, as
+    // wrap() brings them into the grid) have c's size along each
     // direction: where they do, a stencil of uniform spacing holds.
-    bool uniformAround(const FixedList<label, 3>& c, const label reach) const;
+    bool uniformAround(const FixedList<label, 3>& c, const label reach) const
+    {
+        return lattice_.uniformAround({{c[0], c[1], c[2]}}, reach);
+    }
     bool active(const direction d) const { return active_[d]; }
-    side beyond(const direction d, const bool atMax) const { return side_[2*d + atMax]; }
 
     // Number of cells of the whole grid.
-    label size() const { return n_[0]*n_[1]*n_[2]; }
+    label size() const { return n(0)*n(1)*n(2); }
 
     // Grid index of every cell of this rank.
     const labelList& gridIndex() const { return gridIndex_; }
 
     // Index i along d brought into the grid by what lies beyond the side.
-    label wrap(const label i, const direction d) const;
+    label wrap(const label i, const direction d) const { return label(lattice_.wrap(i, d)); }
 
     // Grid index of (i, j, k), any of them possibly outside the grid.
     label index(const label i, const label j, const label k) const
     {
-        return wrap(i, 0) + n_[0]*(wrap(j, 1) + n_[1]*wrap(k, 2));
+        return label(lattice_.cellIndex(lattice_.wrap(i, 0), lattice_.wrap(j, 1), lattice_.wrap(k, 2)));
     }
 
-    FixedList<label, 3> ijk(const label g) const;
+    FixedList<label, 3> ijk(const label g) const
+    {
+        const std::array<surface_bridge::CellLattice::Index, 3> c(lattice_.cellOf(g));
+        return FixedList<label, 3>({label(c[0]), label(c[1]), label(c[2])});
+    }
 
     // The indices along d of the cells within `reach` of this rank's,
     // brought into the grid, each once.
