@@ -76,6 +76,10 @@ mesh.setFluxRequired(alpha1.name());
 // fvc::reconstruct with the mesh's part computed once (UEqn.H, pEqn.H).
 const faceReconstruction reconstructFaces(mesh);
 
+// The cells where metal or gas can move, when fvSolution's PIMPLE has a
+// flowRegion entry: the pressure is then solved on them alone (flowRegion.H).
+autoPtr<flowRegion> flowCells(flowRegion::New(mesh, pimple.dict()));
+
 surfaceScalarField alphaPhiUn
 (
     IOobject("alphaPhiUn", runTime.timeName(), mesh),

@@ -48,6 +48,7 @@ Description
 #include "surfaceForces.H"
 #include "surfaceHeatLosses.H"
 #include "residueGathering.H"
+#include "flowRegion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -133,6 +134,12 @@ int main(int argc, char *argv[])
             if (pimple.frozenFlow())
             {
                 continue;
+            }
+
+            if (flowCells.valid())
+            {
+                addProfiling(region, "meltPoolFoam::flowRegion");
+                flowCells->update(alpha1, liquidFraction);
             }
 
             addProfiling(momentum, "meltPoolFoam::UEqn");

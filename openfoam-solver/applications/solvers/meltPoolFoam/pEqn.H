@@ -37,22 +37,36 @@
 
     while (pimple.correctNonOrthogonal())
     {
-        fvScalarMatrix p_rghEqn
-        (
-            fvm::laplacian(faceMobility, p_rgh) == fvc::div(phiHbyA)
-        );
+        const dictionary& controls = mesh.solverDict(p_rgh.select(pimple.finalInnerIter()));
+        tmp<surfaceScalarField> pressureFlux;
+        if (flowCells.valid())
+        {
+            pressureFlux = flowCells->solvePressure(p_rgh, faceMobility, phiHbyA, controls);
+        }
+        else
+        {
+            fvScalarMatrix p_rghEqn
+            (
+                fvm::laplacian(faceMobility, p_rgh) == fvc::div(phiHbyA)
+            );
 
-        p_rghEqn.setReference(pRefCell, getRefCellValue(p_rgh, pRefCell));
+            p_rghEqn.setReference(pRefCell, getRefCellValue(p_rgh, pRefCell));
 
-        p_rghEqn.solve(mesh.solver(p_rgh.select(pimple.finalInnerIter())));
+            p_rghEqn.solve(controls);
+            pressureFlux = p_rghEqn.flux();
+        }
 
         if (pimple.finalNonOrthogonalIter())
         {
-            phi = phiHbyA - p_rghEqn.flux();
+            phi = phiHbyA - pressureFlux();
 
             p_rgh.relax();
 
-            U = HbyA + reconstructFaces(phig - p_rghEqn.flux());
+            U = HbyA + reconstructFaces(phig - pressureFlux());
+            if (flowCells.valid())
+            {
+                flowCells->holdOutside(U);
+            }
             U.correctBoundaryConditions();
             fvOptions.correct(U);
         }

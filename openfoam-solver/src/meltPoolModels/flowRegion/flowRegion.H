@@ -1,0 +1,126 @@
+/*---------------------------------------------------------------------------*\
+    meltPoolModels: physics models of the PBF melt-pool solver.
+    Licence: GPL-3.0-or-later (see LICENSE at the top of the repository).
+
+Class
+    Foam::flowRegion
+
+Description
+    The cells where metal or gas can move, and the pressure equation solved
+    on them alone. On the default study's layer the solid metal is about
+    three quarters of the cells (docs/performance.md, "The flow on the cells
+    that move"): the Carman-Kozeny drag holds it at rest, and the mobility
+    of its faces (1/interpolate(A), pEqn.H) is so small that its pressure
+    carries no flux, but the whole-mesh pressure solve still iterates over
+    it.
+
+    The region is every cell that is not metal at rest (a metal fraction
+    above 1 - 1e-3 with no liquid), grown by `margin` face layers, as a
+    subset of the mesh (fvMeshSubset) whose exposed faces are walls: no
+    flux crosses them. Outside it the flux and the velocity are zero, the
+    rest the drag makes of the solid in a whole-mesh solve. The region is
+    built again before a step whose moving cells reach its outer layer (a
+    front moves a cell in about 35 steps on the default layer), and every
+    `rebuildInterval` steps, so that it shrinks with a freezing pool.
+
+    The pressure on the region is fixed in one cell of every face-connected
+    part (the highest, then the lowest x, then the lowest y: the same cell
+    on any decomposition) to its value before the solve: the region's
+    walls close every part, so its pressure is known only up to a constant.
+
+    Selected in fvSolution's PIMPLE dictionary (without it the pressure is
+    solved on the whole mesh):
+        flowRegion
+        {
+            margin          3;      // [face layers], default 3
+            rebuildInterval 100;    // [steps], default 100
+        }
+    The exposed faces join the first wall patch of the mesh, whose pressure
+    must not be fixed.
+\*---------------------------------------------------------------------------*/
+
+#ifndef flowRegion_H
+#define flowRegion_H
+
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "fvMeshSubset.H"
+
+namespace Foam
+{
+
+class flowRegion
+{
+    const fvMesh& mesh_;
+
+    // [face layers] of metal at rest around the moving cells.
+    const label margin_;
+
+    // [steps] between rebuilds while the moving cells stay inside.
+    const label rebuildInterval_;
+
+    // The patch that takes the exposed faces.
+    const label wallPatch_;
+
+    autoPtr<fvMeshSubset> subset_;
+
+    // The region's cells less its outer layer: where a moving cell may be
+    // without a rebuild.
+    boolList inner_;
+
+    // The cells of the region (flags of the mesh's cells).
+    boolList inRegion_;
+
+    // The subset's cells whose pressure is fixed, one per part.
+    labelList referenceCells_;
+
+    label builtAtTimeIndex_;
+
+    void build(const boolList& moving);
+
+    // The subset's cells of the highest cell of every part of the region.
+    labelList partReferences() const;
+
+public:
+
+    flowRegion(const fvMesh& mesh, const dictionary& dict);
+
+    // The region of the PIMPLE dictionary's flowRegion entry, or none.
+    static autoPtr<flowRegion> New(const fvMesh& mesh, const dictionary& pimpleDict);
+
+    // The cells that can move: any gas or any liquid (flags of the mesh's
+    // cells).
+    static boolList movingCells
+    (
+        const volScalarField& alpha1,
+        const volScalarField& liquidFraction
+    );
+
+    // Build the region again if the moving cells reach its outer layer or
+    // rebuildInterval steps have passed.
+    void update
+    (
+        const volScalarField& alpha1,
+        const volScalarField& liquidFraction
+    );
+
+    // Solve laplacian(mobility, p) == div(phiHbyA) on the region with the
+    // solver controls, update p there, and return the pressure flux of the
+    // mesh's faces: the solution's inside the region, phiHbyA's elsewhere,
+    // so that phiHbyA minus it is zero outside the region and on its walls.
+    tmp<surfaceScalarField> solvePressure
+    (
+        volScalarField& p,
+        const surfaceScalarField& mobility,
+        const surfaceScalarField& phiHbyA,
+        const dictionary& solverControls
+    ) const;
+
+    // Zero the velocity of the cells outside the region (the solid at
+    // rest); the boundary values are the caller's to correct.
+    void holdOutside(volVectorField& U) const;
+};
+
+} // End namespace Foam
+
+#endif
