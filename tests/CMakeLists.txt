@@ -64,6 +64,12 @@ add_test(NAME solver.decomposed_melt
 # what takes 20 s alone); ctest -j2 runs a test that needs 2 slots alone.
 set_tests_properties(solver.decomposed_melt PROPERTIES LABELS "openfoam;verification" TIMEOUT 600 PROCESSORS 2)
 
+# The pressure on the flow region against the whole-mesh solve, step by
+# step, on 1 and 2 ranks (PROCESSORS 2: see solver.decomposed_melt).
+add_test(NAME solver.flow_region
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/flow_region.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:surface-bridge>)
+set_tests_properties(solver.flow_region PROPERTIES LABELS "openfoam;verification" TIMEOUT 600 PROCESSORS 2)
+
 # The shipped example, end to end with LIGGGHTS, the bridge and OpenFOAM.
 add_test(NAME case.powder_layer
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cases/powder_layer.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

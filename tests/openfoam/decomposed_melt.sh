@@ -16,7 +16,8 @@
 # plate), 0.6 m/s, cooled to 1.2 ms. The two ranks are x slabs cut at
 # x = 0.2 mm, the middle of both tracks, so each pool crosses the
 # processor boundary. About a minute on one core.
-# It converges the first pressure corrector as well as the last (the
+# It solves the pressure on the whole mesh (the template's flowRegion
+# removed), and converges the first pressure corrector as well as the last (the
 # template's relTol 0.05 leaves a first pressure that depends on GAMG's
 # agglomeration, so on the decomposition: 1 and 2 ranks 4-7 % apart in G, R
 # and the solidification events). It runs without the template's
@@ -50,29 +51,13 @@ set +u
 work=$(mktemp -d)
 trap '[ -n "${PBF_KEEP-}" ] && echo "kept $work" || rm -rf "$work"' EXIT
 cd "$work"
-settings="$root/cases/templates/single-layer-melt"
-
-python3 "$root/tests/tools/make_sphere_pack.py" --out pack.dump --count 40 \
-    --box 20e-6 380e-6 0 200e-6 10e-6 40e-6 --periodic-y --seed 11 > /dev/null
-"$bridge" voxelise --dump pack.dump --out serial --bounds 0 400e-6 0 200e-6 -200e-6 100e-6 \
-    --cell-size 2e-5 --floor-height 0 --periodic y --temperature 298 > log.voxelise
-cp -r "$settings/constant" "$settings/system" serial/
-cp "$settings/0.orig/U" "$settings/0.orig/p_rgh" serial/0/
-foamDictionary -entry 'solvers/"alpha.metal.*"/icAlpha' -set 0 serial/system/fvSolution > /dev/null
-foamDictionary -entry 'solvers/"alpha.metal.*"/gatherResidue' -set no serial/system/fvSolution > /dev/null
-foamDictionary -entry solvers/p_rgh/relTol -set 0 serial/system/fvSolution > /dev/null
-foamDictionary -entry boundaryField/zMin -set "{ type fixedValue; value uniform 298; }" serial/0/T > /dev/null
-"$root/openfoam-solver/tools/makeScanPath" --start 100e-6 50e-6 0 --length 200e-6 --hatch 100e-6 \
-    --tracks 2 --power 120 --speed 0.6 --turnaround 1e-4 --out serial/constant/scanPath > /dev/null
-foamDictionary serial/system/controlDict -entry endTime -set 1.2e-3 > /dev/null
-foamDictionary serial/system/controlDict -entry writeInterval -set 4e-4 > /dev/null
-cat > serial/system/decomposeParDict << 'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
-numberOfSubdomains 2;
-method          simple;
-coeffs          { n (2 1 1); }
-EOF
-(cd serial && blockMesh > log.blockMesh 2>&1) || { tail -n 20 serial/log.blockMesh; exit 1; }
+source "$root/tests/openfoam/template_melt_case.sh"
+make_template_melt_case serial "$root" "$bridge"
+# The whole-mesh pressure: the flow region's membership is a threshold
+# (flowRegion.H), which round-off can tip at a rebuild, and the melt
+# amplifies that like any perturbation; solver.flow_region checks the
+# region on 1 and 2 ranks against this solve, step by step.
+foamDictionary -entry PIMPLE/flowRegion -remove serial/system/fvSolution > /dev/null
 cp -r serial decomposed
 
 (cd serial && meltPoolFoam > log.meltPoolFoam 2>&1) || { tail -n 30 serial/log.meltPoolFoam; exit 1; }

@@ -53,6 +53,10 @@ fresh unknown-courant-cells laser-track
 foamDictionary -entry courantCells -add gas "$work/unknown-courant-cells/system/controlDict" > /dev/null
 expect_fatal unknown-courant-cells "courantCells gas: expected all"
 
+fresh flow-region-margin laser-track
+foamDictionary -entry PIMPLE/flowRegion -add "{ margin 0; }" "$work/flow-region-margin/system/fvSolution" > /dev/null
+expect_fatal flow-region-margin "flowRegion: margin 0 and rebuildInterval 100 must both be at least 1"
+
 # The laser: an unknown model, a missing absorptivity, an unknown absorption model, a beam direction
 # off the mesh axes and a mesh that is not a Cartesian lattice for the column-marching model.
 fresh unknown-laser laser-track
