@@ -2,8 +2,6 @@
 #include "cellNeighbours.H"
 #include "fvm.H"
 #include "fvc.H"
-#include "fixedGradientFvPatchFields.H"
-#include "fixedValueFvPatchFields.H"
 #include "wallPolyPatch.H"
 
 namespace
@@ -205,6 +203,21 @@ Foam::labelList Foam::flowRegion::partReferences() const
 }
 
 
+Foam::label Foam::flowRegion::meshPatchFace(const label regionPatchi, const label i) const
+{
+    const label meshPatchi = subset_->patchMap()[regionPatchi];
+    if (meshPatchi < 0)
+    {
+        return -1;
+    }
+    const polyPatch& meshPatch = mesh_.boundaryMesh()[meshPatchi];
+    const label local =
+        subset_->faceMap()[subset_->subMesh().boundary()[regionPatchi].start() + i]
+      - meshPatch.start();
+    return (local >= 0 && local < meshPatch.size()) ? local : -1;
+}
+
+
 Foam::tmp<Foam::surfaceScalarField> Foam::flowRegion::solvePressure
 (
     volScalarField& p,
@@ -213,124 +226,11 @@ Foam::tmp<Foam::surfaceScalarField> Foam::flowRegion::solvePressure
     const dictionary& solverControls
 ) const
 {
-    const fvMesh& region = subset_->subMesh();
-    const labelList& cellMap = subset_->cellMap();
-    const labelList& faceMap = subset_->faceMap();
-    const labelList& patchMap = subset_->patchMap();
-    const label nInternal = region.nInternalFaces();
+    volScalarField regionP(toRegion(p));
+    const surfaceScalarField regionMobility(toRegion(mobility));
+    const surfaceScalarField regionPhiHbyA(toRegion(phiHbyA));
 
-    if (p.boundaryField()[wallPatch_].fixesValue())
-    {
-        FatalErrorInFunction
-            << "flowRegion: " << p.name() << " is fixed on patch "
-            << mesh_.boundaryMesh()[wallPatch_].name() << " of "
-            << mesh_.time().path() << ", the first wall, which takes the"
-            << " region's exposed faces (walls: no flux). Make that patch's "
-            << p.name() << " a flux condition (fixedFluxPressure) or remove"
-            << " flowRegion from fvSolution's PIMPLE" << exit(FatalError);
-    }
-
-    // The mesh's face of a region's boundary face on its own patch, or -1
-    // where the region exposes an internal face or uncouples a coupled one
-    // (a wall of the region).
-    const auto basePatchFace = [&](const label regionPatchi, const label i) -> label
-    {
-        const label basePatchi = patchMap[regionPatchi];
-        if (basePatchi < 0)
-        {
-            return -1;
-        }
-        const polyPatch& basePatch = mesh_.boundaryMesh()[basePatchi];
-        const label local =
-            faceMap[region.boundary()[regionPatchi].start() + i] - basePatch.start();
-        return (local >= 0 && local < basePatch.size()) ? local : -1;
-    };
-
-    wordList patchTypes(region.boundary().size());
-    forAll(patchTypes, patchi)
-    {
-        const label basePatchi = patchMap[patchi];
-        if (region.boundary()[patchi].coupled())
-        {
-            patchTypes[patchi] = calculatedFvPatchScalarField::typeName;
-        }
-        else if (basePatchi >= 0 && p.boundaryField()[basePatchi].fixesValue())
-        {
-            patchTypes[patchi] = fixedValueFvPatchScalarField::typeName;
-        }
-        else
-        {
-            patchTypes[patchi] = fixedGradientFvPatchScalarField::typeName;
-        }
-    }
-
-    volScalarField regionP
-    (
-        IOobject(p.name(), mesh_.time().timeName(), region, IOobject::NO_READ, IOobject::NO_WRITE, false),
-        region,
-        p.dimensions(),
-        patchTypes
-    );
-    regionP.primitiveFieldRef() = scalarField(p.primitiveField(), cellMap);
-
-    surfaceScalarField regionMobility
-    (
-        IOobject(mobility.name(), mesh_.time().timeName(), region, IOobject::NO_READ, IOobject::NO_WRITE, false),
-        region,
-        dimensionedScalar(mobility.dimensions(), Zero)
-    );
-    surfaceScalarField regionPhiHbyA
-    (
-        IOobject(phiHbyA.name(), mesh_.time().timeName(), region, IOobject::NO_READ, IOobject::NO_WRITE, false),
-        region,
-        dimensionedScalar(phiHbyA.dimensions(), Zero)
-    );
-    for (label facei = 0; facei < nInternal; ++facei)
-    {
-        regionMobility[facei] = mobility[faceMap[facei]];
-        regionPhiHbyA[facei] = phiHbyA[faceMap[facei]];
-    }
-
-    forAll(region.boundary(), patchi)
-    {
-        const label basePatchi = patchMap[patchi];
-        fvPatchScalarField& regionPatchP = regionP.boundaryFieldRef()[patchi];
-        fvsPatchScalarField& regionPatchMobility = regionMobility.boundaryFieldRef()[patchi];
-        fvsPatchScalarField& regionPatchPhi = regionPhiHbyA.boundaryFieldRef()[patchi];
-        const bool fixedGradient = isA<fixedGradientFvPatchScalarField>(regionPatchP);
-        const scalarField baseGradient
-        (
-            fixedGradient && basePatchi >= 0
-          ? p.boundaryField()[basePatchi].snGrad()
-          : tmp<scalarField>::New()
-        );
-
-        forAll(regionPatchP, i)
-        {
-            const label local = basePatchFace(patchi, i);
-            if (local >= 0)
-            {
-                regionPatchMobility[i] = mobility.boundaryField()[basePatchi][local];
-                regionPatchPhi[i] = phiHbyA.boundaryField()[basePatchi][local];
-                if (fixedGradient)
-                {
-                    refCast<fixedGradientFvPatchScalarField>(regionPatchP).gradient()[i] =
-                        baseGradient[local];
-                }
-                else if (!regionPatchP.coupled())
-                {
-                    regionPatchP[i] = p.boundaryField()[basePatchi][local];
-                }
-            }
-            else if (fixedGradient)
-            {
-                refCast<fixedGradientFvPatchScalarField>(regionPatchP).gradient()[i] = 0;
-            }
-        }
-    }
-    regionP.correctBoundaryConditions();
-
-    region.setFluxRequired(regionP.name());
+    subset_->subMesh().setFluxRequired(regionP.name());
     fvScalarMatrix pEqn
     (
         fvm::laplacian(regionMobility, regionP) == fvc::div(regionPhiHbyA)
@@ -341,34 +241,15 @@ Foam::tmp<Foam::surfaceScalarField> Foam::flowRegion::solvePressure
     }
     pEqn.solve(solverControls);
 
-    forAll(cellMap, celli)
-    {
-        p[cellMap[celli]] = regionP[celli];
-    }
+    toMesh(regionP, p);
     p.correctBoundaryConditions();
 
+    // phiHbyA's own values outside the region: phiHbyA minus them is zero.
     tmp<surfaceScalarField> tflux
     (
         new surfaceScalarField(IOobject("pressureFlux", mesh_.time().timeName(), mesh_), phiHbyA)
     );
-    surfaceScalarField& flux = tflux.ref();
-    const surfaceScalarField regionFlux(pEqn.flux());
-    for (label facei = 0; facei < nInternal; ++facei)
-    {
-        flux[faceMap[facei]] = regionFlux[facei];
-    }
-    forAll(region.boundary(), patchi)
-    {
-        forAll(region.boundary()[patchi], i)
-        {
-            const label local = basePatchFace(patchi, i);
-            if (local >= 0)
-            {
-                flux.boundaryFieldRef()[patchMap[patchi]][local] =
-                    regionFlux.boundaryField()[patchi][i];
-            }
-        }
-    }
+    toMesh(pEqn.flux()(), tflux.ref());
     return tflux;
 }
 

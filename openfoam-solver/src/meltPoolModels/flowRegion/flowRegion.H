@@ -81,6 +81,11 @@ class flowRegion
     // The subset's cells of the highest cell of every part of the region.
     labelList partReferences() const;
 
+    // The face of the mesh's patch of the region's boundary face i of patch
+    // regionPatchi, or -1 where the region exposes an internal face or
+    // uncouples a coupled one (a wall of the region).
+    label meshPatchFace(label regionPatchi, label i) const;
+
 public:
 
     flowRegion(const fvMesh& mesh, const dictionary& dict);
@@ -116,11 +121,56 @@ public:
         const dictionary& solverControls
     ) const;
 
+    // The region's mesh (valid after update).
+    const fvMesh& mesh() const { return subset_->subMesh(); }
+
+    // A field on the region, with the values of its cells. On the region's
+    // boundary it keeps the mesh's conditions in kind: fixed where the
+    // mesh's is fixed (its values), elsewhere its face-normal gradient (a
+    // zero-gradient condition's is zero, fixedFluxPressure's the one
+    // constrainPressure set); on the region's walls (exposed and uncoupled
+    // faces) a zero gradient. The mesh's condition of the patch that takes
+    // the walls must not be fixed.
+    template<class Type>
+    tmp<GeometricField<Type, fvPatchField, volMesh>> toRegion
+    (
+        const GeometricField<Type, fvPatchField, volMesh>& vf
+    ) const;
+
+    // A face field on the region: the values of its faces, zero on the
+    // region's walls.
+    template<class Type>
+    tmp<GeometricField<Type, fvsPatchField, surfaceMesh>> toRegion
+    (
+        const GeometricField<Type, fvsPatchField, surfaceMesh>& sf
+    ) const;
+
+    // The region's values into the mesh's field, in the region's cells.
+    template<class Type>
+    void toMesh
+    (
+        const GeometricField<Type, fvPatchField, volMesh>& regionField,
+        GeometricField<Type, fvPatchField, volMesh>& vf
+    ) const;
+
+    // The region's values into the mesh's face field, on the region's
+    // faces but its walls.
+    template<class Type>
+    void toMesh
+    (
+        const GeometricField<Type, fvsPatchField, surfaceMesh>& regionField,
+        GeometricField<Type, fvsPatchField, surfaceMesh>& sf
+    ) const;
+
     // Zero the velocity of the cells outside the region (the solid at
     // rest); the boundary values are the caller's to correct.
     void holdOutside(volVectorField& U) const;
 };
 
 } // End namespace Foam
+
+#ifdef NoRepository
+    #include "flowRegionTemplates.C"
+#endif
 
 #endif
