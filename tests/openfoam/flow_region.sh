@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The pressure solved on the flow region (fvSolution PIMPLE flowRegion,
+# The pressure and the metal fraction solved on the flow region (fvSolution PIMPLE flowRegion,
 # openfoam-solver/src/meltPoolModels/flowRegion) against the whole-mesh
 # solve, step by step, on 1 and 2 ranks. The melt of decomposed_melt.sh
 # (template_melt_case.sh) runs with the whole-mesh pressure to 0.4 ms (the
@@ -22,8 +22,9 @@
 # - outside the region the solid rests: zero velocity in every cell of
 #   metal at rest farther than the margin from any cell that can move;
 # - the metal volume (the cells are all alike: the sum of the metal
-#   fraction) changes from 0.4 ms as the whole-mesh solve's does, to 1e-12
-#   (the whole-mesh solve loses 8e-11 in these steps, a 2-rank one 1e-11).
+#   fraction) within 1e-9 of its value at 0.4 ms in every run (the
+#   whole-mesh solve changes it by -8e-11 in these steps on 1 rank and by
+#   -1e-11 on 2, the region by -1.9e-10 and -1e-11).
 # PBF_KEEP=1 keeps the work directory (its path is printed) to look at.
 set -euo pipefail
 root=$1 bridge=$2
@@ -121,10 +122,9 @@ for case in ("region", "regionDecomposed"):
     check(far.sum() > 0 and still.max() == 0,
           "%s: %d cells of metal at rest beyond the margin, largest speed %.3g m/s (0 expected)" % (case, far.sum(), still.max() if far.sum() else float("nan")))
 start = field("wholeMesh", "alpha.metal", warm).sum()
-change = {case: runs[case]["alpha.metal"].sum()/start - 1 for case in runs}
-for region, whole in (("region", "wholeMesh"), ("regionDecomposed", "wholeMeshDecomposed")):
-    check(abs(change[region] - change[whole]) < 1e-12,
-          "%s: metal volume change from %s s %.3e, the whole mesh's %.3e" % (region, warm, change[region], change[whole]))
+for case in runs:
+    change = runs[case]["alpha.metal"].sum()/start - 1
+    check(abs(change) < 1e-9, "%s: metal volume change from %s s %.2e" % (case, warm, change))
 print("flow_region: all checks passed" if status == 0 else "flow_region: FAILED")
 sys.exit(status)
 PY

@@ -121,7 +121,15 @@ int main(int argc, char *argv[])
         {
             addProfiling(alpha, "meltPoolFoam::alphaEqn");
             #include "alphaControls.H"
-            #include "alphaEqnSubCycle.H"
+            if (flowCells.valid())
+            {
+                flowCells->update(alpha1, liquidFraction);
+                #include "alphaEqnOnRegion.H"
+            }
+            else
+            {
+                #include "alphaEqnSubCycle.H"
+            }
             #include "gatherResidue.H"
 
             mixture.correct();
@@ -134,12 +142,6 @@ int main(int argc, char *argv[])
             if (pimple.frozenFlow())
             {
                 continue;
-            }
-
-            if (flowCells.valid())
-            {
-                addProfiling(region, "meltPoolFoam::flowRegion");
-                flowCells->update(alpha1, liquidFraction);
             }
 
             addProfiling(momentum, "meltPoolFoam::UEqn");

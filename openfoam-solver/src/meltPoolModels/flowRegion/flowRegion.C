@@ -226,6 +226,16 @@ Foam::tmp<Foam::surfaceScalarField> Foam::flowRegion::solvePressure
     const dictionary& solverControls
 ) const
 {
+    if (p.boundaryField()[wallPatch_].fixesValue())
+    {
+        FatalErrorInFunction
+            << "flowRegion: " << p.name() << " is fixed on patch "
+            << mesh_.boundaryMesh()[wallPatch_].name() << " of "
+            << mesh_.time().path() << ", the first wall, which takes the"
+            << " region's walls (no flux). Give that patch of " << p.name()
+            << " a flux condition (fixedFluxPressure) or remove flowRegion"
+            << " from fvSolution's PIMPLE" << exit(FatalError);
+    }
     volScalarField regionP(toRegion(p));
     const surfaceScalarField regionMobility(toRegion(mobility));
     const surfaceScalarField regionPhiHbyA(toRegion(phiHbyA));
@@ -256,11 +266,12 @@ Foam::tmp<Foam::surfaceScalarField> Foam::flowRegion::solvePressure
 
 void Foam::flowRegion::holdOutside(volVectorField& U) const
 {
+    vectorField& velocity = U.primitiveFieldRef();
     forAll(inRegion_, celli)
     {
         if (!inRegion_[celli])
         {
-            U[celli] = Zero;
+            velocity[celli] = Zero;
         }
     }
 }

@@ -6,13 +6,14 @@ Class
     Foam::flowRegion
 
 Description
-    The cells where metal or gas can move, and the pressure equation solved
-    on them alone. On the default study's layer the solid metal is about
-    three quarters of the cells (docs/performance.md, "The flow on the cells
-    that move"): the Carman-Kozeny drag holds it at rest, and the mobility
-    of its faces (1/interpolate(A), pEqn.H) is so small that its pressure
-    carries no flux, but the whole-mesh pressure solve still iterates over
-    it.
+    The cells where metal or gas can move, on which the pressure equation
+    (solvePressure) and the metal fraction's (the solver's
+    alphaEqnOnRegion.H) are solved alone. On the default study's layer the
+    solid metal is about two thirds of the cells (docs/performance.md, "The
+    pressure on the cells that move"): the Carman-Kozeny drag holds it at
+    rest, and the mobility of its faces (1/interpolate(A), pEqn.H) is so
+    small that its pressure carries almost no flux, but a whole-mesh solve
+    still iterates over it.
 
     The region is every cell that is not metal at rest (a metal fraction
     above 1 - 1e-3 with no liquid), grown by `margin` face layers, as a
@@ -28,8 +29,8 @@ Description
     on any decomposition) to its value before the solve: the region's
     walls close every part, so its pressure is known only up to a constant.
 
-    Selected in fvSolution's PIMPLE dictionary (without it the pressure is
-    solved on the whole mesh):
+    Selected in fvSolution's PIMPLE dictionary (without it both are solved
+    on the whole mesh):
         flowRegion
         {
             margin          3;      // [face layers], default 3
@@ -128,9 +129,10 @@ public:
     // boundary it keeps the mesh's conditions in kind: fixed where the
     // mesh's is fixed (its values), elsewhere its face-normal gradient (a
     // zero-gradient condition's is zero, fixedFluxPressure's the one
-    // constrainPressure set); on the region's walls (exposed and uncoupled
-    // faces) a zero gradient. The mesh's condition of the patch that takes
-    // the walls must not be fixed.
+    // constrainPressure set). On the region's walls (exposed and uncoupled
+    // faces) it is what the patch that takes them is: fixed at the mesh's
+    // face values (the velocity of the solid), or of zero gradient (the
+    // metal fraction, the pressure: no flux).
     template<class Type>
     tmp<GeometricField<Type, fvPatchField, volMesh>> toRegion
     (

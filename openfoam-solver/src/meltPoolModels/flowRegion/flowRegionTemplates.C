@@ -1,5 +1,6 @@
 #include "fixedGradientFvPatchFields.H"
 #include "fixedValueFvPatchFields.H"
+#include "linear.H"
 
 template<class Type>
 Foam::tmp<Foam::GeometricField<Type, Foam::fvPatchField, Foam::volMesh>>
@@ -11,17 +12,6 @@ Foam::flowRegion::toRegion
     typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
     const fvMesh& region = subset_->subMesh();
     const labelList& patchMap = subset_->patchMap();
-
-    if (vf.boundaryField()[wallPatch_].fixesValue())
-    {
-        FatalErrorInFunction
-            << "flowRegion: " << vf.name() << " is fixed on patch "
-            << mesh_.boundaryMesh()[wallPatch_].name() << " of "
-            << mesh_.time().path() << ", the first wall, which takes the"
-            << " region's walls (no flux). Give that patch of " << vf.name()
-            << " a gradient condition (zeroGradient, fixedFluxPressure) or"
-            << " remove flowRegion from fvSolution's PIMPLE" << exit(FatalError);
-    }
 
     wordList patchTypes(region.boundary().size());
     forAll(patchTypes, patchi)
@@ -54,6 +44,24 @@ Foam::flowRegion::toRegion
     fieldType& result = tresult.ref();
     result.primitiveFieldRef() = Field<Type>(vf.primitiveField(), subset_->cellMap());
 
+    // The values of the mesh's faces, for the region's walls where its
+    // condition is fixed (a wall's velocity: the solid's).
+    tmp<GeometricField<Type, fvsPatchField, surfaceMesh>> faceValues;
+    const auto meshFaceValue = [&](const label regionFacei) -> Type
+    {
+        if (!faceValues.valid())
+        {
+            faceValues = linearInterpolate(vf);
+        }
+        const label facei = subset_->faceMap()[regionFacei];
+        if (facei < mesh_.nInternalFaces())
+        {
+            return faceValues()[facei];
+        }
+        const label meshPatchi = mesh_.boundaryMesh().whichPatch(facei);
+        return faceValues().boundaryField()[meshPatchi][facei - mesh_.boundaryMesh()[meshPatchi].start()];
+    };
+
     forAll(region.boundary(), patchi)
     {
         const label meshPatchi = patchMap[patchi];
@@ -77,9 +85,12 @@ Foam::flowRegion::toRegion
                 refCast<fixedGradientFvPatchField<Type>>(regionPatch).gradient()[i] =
                     local >= 0 ? meshGradient[local] : Zero;
             }
-            else if (local >= 0)
+            else
             {
-                regionPatch[i] = vf.boundaryField()[meshPatchi][local];
+                regionPatch[i] =
+                    local >= 0
+                  ? vf.boundaryField()[meshPatchi][local]
+                  : meshFaceValue(regionPatch.patch().start() + i);
             }
         }
     }
@@ -138,10 +149,12 @@ void Foam::flowRegion::toMesh
     GeometricField<Type, fvPatchField, volMesh>& vf
 ) const
 {
+    // Through primitiveFieldRef, which keeps the old time's values first.
+    Field<Type>& values = vf.primitiveFieldRef();
     const labelList& cellMap = subset_->cellMap();
     forAll(cellMap, celli)
     {
-        vf[cellMap[celli]] = regionField[celli];
+        values[cellMap[celli]] = regionField[celli];
     }
 }
 
@@ -155,10 +168,12 @@ void Foam::flowRegion::toMesh
 {
     const labelList& faceMap = subset_->faceMap();
     const labelList& patchMap = subset_->patchMap();
+    Field<Type>& values = sf.primitiveFieldRef();
     forAll(regionField, facei)
     {
-        sf[faceMap[facei]] = regionField[facei];
+        values[faceMap[facei]] = regionField[facei];
     }
+    auto& boundary = sf.boundaryFieldRef();
     forAll(regionField.boundaryField(), patchi)
     {
         const fvsPatchField<Type>& regionPatch = regionField.boundaryField()[patchi];
@@ -167,7 +182,7 @@ void Foam::flowRegion::toMesh
             const label local = meshPatchFace(patchi, i);
             if (local >= 0)
             {
-                sf.boundaryFieldRef()[patchMap[patchi]][local] = regionPatch[i];
+                boundary[patchMap[patchi]][local] = regionPatch[i];
             }
         }
     }
