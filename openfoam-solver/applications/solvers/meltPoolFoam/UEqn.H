@@ -3,10 +3,9 @@
 // forces of the metal surface: the normal ones (capillary, recoil) in the
 // face-flux form, with gravity and the pressure gradient, so that pEqn.H
 // balances them; the tangential (Marangoni) one as a cell force.
-{
-    addProfiling(surfaceForces, "meltPoolFoam::surfaceForces");
-    metalSurfaceForces.correct();
-}
+// The forces (tangentialForce, normalFaceForce) and the viscous stress
+// (viscousStress) are the caller's: the whole mesh's, or the flow region's
+// (flowOnRegion.H).
 
 // The metal fraction clipped at 0: MULES leaves round-off undershoots
 // (-1e-6) in the gas, where the cold (solid) coefficient is largest, and a
@@ -20,11 +19,11 @@ const volScalarField darcy
 fvVectorMatrix UEqn
 (
     fvm::ddt(rho, U) + fvm::div(rhoPhi, U)
-  + turbulence->divDevRhoReff(rho, U)
+  + viscousStress(rho, U)
   + fvm::Sp(darcy, U)
  ==
     fvOptions(rho, U)
-  + metalSurfaceForces.tangentialForce()
+  + tangentialForce
 );
 
 UEqn.relax();
@@ -38,7 +37,7 @@ const surfaceScalarField faceMobility("rAUf", 1/fvc::interpolate(momentumDiagona
 const surfaceScalarField faceBodyForce
 (
     "faceBodyForce",
-    metalSurfaceForces.faceForce() - ghf*fvc::snGrad(rhoBuoyancy)
+    normalFaceForce - ghf*fvc::snGrad(rhoBuoyancy)
 );
 
 if (pimple.momentumPredictor())

@@ -49,6 +49,7 @@ Description
 #include "surfaceHeatLosses.H"
 #include "residueGathering.H"
 #include "flowRegion.H"
+#include "fixedFluxPressureFvPatchScalarField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -144,14 +145,34 @@ int main(int argc, char *argv[])
                 continue;
             }
 
-            addProfiling(momentum, "meltPoolFoam::UEqn");
-            #include "UEqn.H"
-            endProfiling(momentum);
-
-            while (pimple.correct())
             {
-                addProfiling(pressure, "meltPoolFoam::pEqn");
-                #include "pEqn.H"
+                addProfiling(surfaceForces, "meltPoolFoam::surfaceForces");
+                metalSurfaceForces.correct();
+            }
+
+            if (flowCells.valid())
+            {
+                #include "flowOnRegion.H"
+            }
+            else
+            {
+                const volVectorField& tangentialForce = metalSurfaceForces.tangentialForce();
+                const surfaceScalarField& normalFaceForce = metalSurfaceForces.faceForce();
+                const auto viscousStress = [&](const volScalarField& rho, volVectorField& U)
+                {
+                    return turbulence->divDevRhoReff(rho, U);
+                };
+                const labelList pressureReferences(pRefCell >= 0 ? labelList(1, pRefCell) : labelList());
+
+                addProfiling(momentum, "meltPoolFoam::UEqn");
+                #include "UEqn.H"
+                endProfiling(momentum);
+
+                while (pimple.correct())
+                {
+                    addProfiling(pressure, "meltPoolFoam::pEqn");
+                    #include "pEqn.H"
+                }
             }
 
             if (pimple.turbCorr())

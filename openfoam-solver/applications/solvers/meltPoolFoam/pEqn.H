@@ -38,35 +38,29 @@
     while (pimple.correctNonOrthogonal())
     {
         const dictionary& controls = mesh.solverDict(p_rgh.select(pimple.finalInnerIter()));
-        tmp<surfaceScalarField> pressureFlux;
-        if (flowCells.valid())
-        {
-            pressureFlux = flowCells->solvePressure(p_rgh, faceMobility, phiHbyA, controls);
-        }
-        else
-        {
-            fvScalarMatrix p_rghEqn
-            (
-                fvm::laplacian(faceMobility, p_rgh) == fvc::div(phiHbyA)
-            );
+        fvScalarMatrix p_rghEqn
+        (
+            fvm::laplacian(faceMobility, p_rgh) == fvc::div(phiHbyA)
+        );
 
-            p_rghEqn.setReference(pRefCell, getRefCellValue(p_rgh, pRefCell));
-
-            p_rghEqn.solve(controls);
-            pressureFlux = p_rghEqn.flux();
+        // needReference is collective: asked on every rank, not per cell.
+        if (p_rgh.needReference())
+        {
+            for (const label celli : pressureReferences)
+            {
+                p_rghEqn.setReference(celli, p_rgh[celli], true);
+            }
         }
+
+        p_rghEqn.solve(controls);
 
         if (pimple.finalNonOrthogonalIter())
         {
-            phi = phiHbyA - pressureFlux();
+            phi = phiHbyA - p_rghEqn.flux();
 
             p_rgh.relax();
 
-            U = HbyA + reconstructFaces(phig - pressureFlux());
-            if (flowCells.valid())
-            {
-                flowCells->holdOutside(U);
-            }
+            U = HbyA + reconstructFaces(phig - p_rghEqn.flux());
             U.correctBoundaryConditions();
             fvOptions.correct(U);
         }
@@ -74,11 +68,8 @@
 
     #include "continuityErrs.H"
 
-    p == p_rgh + rhoBuoyancy*gh;
-
-    if (p_rgh.needReference())
+    if (!flowCells.valid())
     {
-        p += dimensionedScalar("p", p.dimensions(), pRefValue - getRefCellValue(p, pRefCell));
-        p_rgh = p - rhoBuoyancy*gh;
+        #include "pFromPrgh.H"
     }
 }

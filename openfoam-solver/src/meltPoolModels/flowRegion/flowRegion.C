@@ -1,8 +1,7 @@
 #include "flowRegion.H"
 #include "cellNeighbours.H"
-#include "fvm.H"
-#include "fvc.H"
 #include "wallPolyPatch.H"
+#include "fixedFluxPressureFvPatchScalarField.H"
 
 namespace
 {
@@ -47,8 +46,37 @@ Foam::flowRegion::flowRegion(const fvMesh& mesh, const dictionary& dict)
     wallPatch_(firstWallPatch(mesh)),
     inner_(mesh.nCells(), false),
     inRegion_(mesh.nCells(), false),
-    builtAtTimeIndex_(-1)
+    regionCells_
+    (
+        IOobject
+        (
+            "flowRegion", mesh.time().timeName(), mesh,
+            IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimless, -1)
+    ),
+    builtAtTimeIndex_
+    (
+        IOobject
+        (
+            "flowRegionBuilt", mesh.time().timeName(), "uniform", mesh,
+            IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE
+        ),
+        dimensionedScalar(dimless, -1)
+    )
 {
+    {
+        IOobject written
+        (
+            "flowRegion", mesh.time().timeName(), mesh,
+            IOobject::MUST_READ, IOobject::NO_WRITE, false
+        );
+        if (written.typeHeaderOk<volScalarField>(true))
+        {
+            regionCells_ = volScalarField(written, mesh);
+        }
+    }
     if (margin_ < 1 || rebuildInterval_ < 1)
     {
         FatalIOErrorInFunction(dict)
@@ -108,25 +136,51 @@ void Foam::flowRegion::update
     }
     reduce(outgrown, orOp<bool>());
 
-    const label sinceBuilt = mesh_.time().timeIndex() - builtAtTimeIndex_;
+    if (!subset_.valid() && builtAtTimeIndex_.value() >= 0 && gMin(regionCells_.primitiveField()) >= 0)
+    {
+        // A restart: the region of the run it continues.
+        boolList region(regionCells_.size());
+        forAll(region, celli)
+        {
+            region[celli] = regionCells_[celli] > 0.5;
+        }
+        const scalar builtAt = builtAtTimeIndex_.value();
+        build(region);
+        builtAtTimeIndex_.value() = builtAt;
+        update(alpha1, liquidFraction);
+        return;
+    }
+    const label sinceBuilt = mesh_.time().timeIndex() - label(builtAtTimeIndex_.value());
     if (outgrown || !subset_.valid() || sinceBuilt >= rebuildInterval_)
     {
-        build(moving);
+        build(grown(moving));
     }
 }
 
 
-void Foam::flowRegion::build(const boolList& moving)
+Foam::boolList Foam::flowRegion::grown(const boolList& moving) const
 {
-    inRegion_ = moving;
+    boolList region(moving);
     for (label layer = 0; layer < margin_; ++layer)
     {
-        const boolList beside(besideSet(mesh_, inRegion_));
-        forAll(inRegion_, celli)
+        const boolList beside(besideSet(mesh_, region));
+        forAll(region, celli)
         {
-            inRegion_[celli] = inRegion_[celli] || beside[celli];
+            region[celli] = region[celli] || beside[celli];
         }
     }
+    return region;
+}
+
+
+void Foam::flowRegion::build(const boolList& region)
+{
+    inRegion_ = region;
+    forAll(inRegion_, celli)
+    {
+        regionCells_[celli] = inRegion_[celli];
+    }
+    regionCells_.correctBoundaryConditions();
 
     boolList outside(inRegion_.size());
     forAll(outside, celli)
@@ -151,7 +205,8 @@ void Foam::flowRegion::build(const boolList& moving)
     region.fvSolution::read();
 
     referenceCells_ = partReferences();
-    builtAtTimeIndex_ = mesh_.time().timeIndex();
+    reconstruction_.reset(new faceReconstruction(region));
+    builtAtTimeIndex_.value() = mesh_.time().timeIndex();
 
     const label nRegion = returnReduce(subset_->cellMap().size(), sumOp<label>());
     const label nMesh = returnReduce(mesh_.nCells(), sumOp<label>());
@@ -218,49 +273,40 @@ Foam::label Foam::flowRegion::meshPatchFace(const label regionPatchi, const labe
 }
 
 
-Foam::tmp<Foam::surfaceScalarField> Foam::flowRegion::solvePressure
-(
-    volScalarField& p,
-    const surfaceScalarField& mobility,
-    const surfaceScalarField& phiHbyA,
-    const dictionary& solverControls
-) const
+void Foam::flowRegion::pressureToMesh(const volScalarField& regionP, volScalarField& p) const
 {
-    if (p.boundaryField()[wallPatch_].fixesValue())
-    {
-        FatalErrorInFunction
-            << "flowRegion: " << p.name() << " is fixed on patch "
-            << mesh_.boundaryMesh()[wallPatch_].name() << " of "
-            << mesh_.time().path() << ", the first wall, which takes the"
-            << " region's walls (no flux). Give that patch of " << p.name()
-            << " a flux condition (fixedFluxPressure) or remove flowRegion"
-            << " from fvSolution's PIMPLE" << exit(FatalError);
-    }
-    volScalarField regionP(toRegion(p));
-    const surfaceScalarField regionMobility(toRegion(mobility));
-    const surfaceScalarField regionPhiHbyA(toRegion(phiHbyA));
-
-    subset_->subMesh().setFluxRequired(regionP.name());
-    fvScalarMatrix pEqn
-    (
-        fvm::laplacian(regionMobility, regionP) == fvc::div(regionPhiHbyA)
-    );
-    for (const label celli : referenceCells_)
-    {
-        pEqn.setReference(celli, regionP[celli], true);
-    }
-    pEqn.solve(solverControls);
-
     toMesh(regionP, p);
+    const labelList& patchMap = subset_->patchMap();
+    forAll(p.boundaryField(), patchi)
+    {
+        if (!isA<fixedFluxPressureFvPatchScalarField>(p.boundaryField()[patchi]))
+        {
+            continue;
+        }
+        fixedFluxPressureFvPatchScalarField& meshPatch =
+            refCast<fixedFluxPressureFvPatchScalarField>(p.boundaryFieldRef()[patchi]);
+        scalarField gradient(meshPatch.gradient());
+        forAll(regionP.boundaryField(), regionPatchi)
+        {
+            const fvPatchScalarField& regionPatch = regionP.boundaryField()[regionPatchi];
+            if (patchMap[regionPatchi] != patchi || !isA<fixedGradientFvPatchScalarField>(regionPatch))
+            {
+                continue;
+            }
+            const scalarField& regionGradient =
+                refCast<const fixedGradientFvPatchScalarField>(regionPatch).gradient();
+            forAll(regionPatch, i)
+            {
+                const label local = meshPatchFace(regionPatchi, i);
+                if (local >= 0)
+                {
+                    gradient[local] = regionGradient[i];
+                }
+            }
+        }
+        meshPatch.updateSnGrad(gradient);
+    }
     p.correctBoundaryConditions();
-
-    // phiHbyA's own values outside the region: phiHbyA minus them is zero.
-    tmp<surfaceScalarField> tflux
-    (
-        new surfaceScalarField(IOobject("pressureFlux", mesh_.time().timeName(), mesh_), phiHbyA)
-    );
-    toMesh(pEqn.flux()(), tflux.ref());
-    return tflux;
 }
 
 

@@ -6,9 +6,10 @@ Class
     Foam::flowRegion
 
 Description
-    The cells where metal or gas can move, on which the pressure equation
-    (solvePressure) and the metal fraction's (the solver's
-    alphaEqnOnRegion.H) are solved alone. On the default study's layer the
+    The cells where metal or gas can move, on which the solver's flow
+    equations (alphaEqnOnRegion.H and flowOnRegion.H: the metal fraction,
+    the momentum and the pressure) are solved alone; the temperature is
+    solved on the whole mesh. On the default study's layer the
     solid metal is about two thirds of the cells (docs/performance.md, "The
     pressure on the cells that move"): the Carman-Kozeny drag holds it at
     rest, and the mobility of its faces (1/interpolate(A), pEqn.H) is so
@@ -29,8 +30,11 @@ Description
     on any decomposition) to its value before the solve: the region's
     walls close every part, so its pressure is known only up to a constant.
 
-    Selected in fvSolution's PIMPLE dictionary (without it both are solved
-    on the whole mesh):
+    The region is written with each time as the field flowRegion (1 in its
+    cells), which ParaView shows, and a restart takes it up.
+
+    Selected in fvSolution's PIMPLE dictionary (without it the flow is
+    solved on the whole mesh):
         flowRegion
         {
             margin          3;      // [face layers], default 3
@@ -46,6 +50,9 @@ Description
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "fvMeshSubset.H"
+#include "uniformDimensionedFields.H"
+#include "faceReconstruction.H"
+#include "fixedGradientFvPatchFields.H"
 
 namespace Foam
 {
@@ -75,9 +82,18 @@ class flowRegion
     // The subset's cells whose pressure is fixed, one per part.
     labelList referenceCells_;
 
-    label builtAtTimeIndex_;
+    autoPtr<faceReconstruction> reconstruction_;
 
-    void build(const boolList& moving);
+    // The region's cells (1, else 0) and the time index of its build, kept
+    // with each written time: a restarted run continues with the region of
+    // the run it continues, whose results it then repeats.
+    volScalarField regionCells_;
+    uniformDimensionedScalarField builtAtTimeIndex_;
+
+    // The region of the moving cells grown by the margin.
+    boolList grown(const boolList& moving) const;
+
+    void build(const boolList& region);
 
     // The subset's cells of the highest cell of every part of the region.
     labelList partReferences() const;
@@ -110,20 +126,14 @@ public:
         const volScalarField& liquidFraction
     );
 
-    // Solve laplacian(mobility, p) == div(phiHbyA) on the region with the
-    // solver controls, update p there, and return the pressure flux of the
-    // mesh's faces: the solution's inside the region, phiHbyA's elsewhere,
-    // so that phiHbyA minus it is zero outside the region and on its walls.
-    tmp<surfaceScalarField> solvePressure
-    (
-        volScalarField& p,
-        const surfaceScalarField& mobility,
-        const surfaceScalarField& phiHbyA,
-        const dictionary& solverControls
-    ) const;
-
     // The region's mesh (valid after update).
     const fvMesh& mesh() const { return subset_->subMesh(); }
+
+    // The face reconstruction of the region's mesh.
+    const faceReconstruction& reconstruction() const { return reconstruction_(); }
+
+    // The region's cells whose pressure is fixed, one per connected part.
+    const labelList& referenceCells() const { return referenceCells_; }
 
     // A field on the region, with the values of its cells. On the region's
     // boundary it keeps the mesh's conditions in kind: fixed where the
@@ -133,10 +143,14 @@ public:
     // faces) it is what the patch that takes them is: fixed at the mesh's
     // face values (the velocity of the solid), or of zero gradient (the
     // metal fraction, the pressure: no flux).
+    // gradientType is the condition where the mesh's is not fixed (a
+    // fixedGradient or one derived from it: fixedFluxPressure for p_rgh, so
+    // that constrainPressure sets it).
     template<class Type>
     tmp<GeometricField<Type, fvPatchField, volMesh>> toRegion
     (
-        const GeometricField<Type, fvPatchField, volMesh>& vf
+        const GeometricField<Type, fvPatchField, volMesh>& vf,
+        const word& gradientType = fixedGradientFvPatchField<Type>::typeName
     ) const;
 
     // A face field on the region: the values of its faces, zero on the
@@ -163,6 +177,12 @@ public:
         const GeometricField<Type, fvsPatchField, surfaceMesh>& regionField,
         GeometricField<Type, fvsPatchField, surfaceMesh>& sf
     ) const;
+
+    // The region's pressure into the mesh's: the cells' values, and the
+    // gradients of the mesh's fixedFluxPressure patches where the region's
+    // (set by its constrainPressure) cover them; then the mesh's boundary
+    // values.
+    void pressureToMesh(const volScalarField& regionP, volScalarField& p) const;
 
     // Zero the velocity of the cells outside the region (the solid at
     // rest); the boundary values are the caller's to correct.

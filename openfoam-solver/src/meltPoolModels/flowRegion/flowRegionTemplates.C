@@ -1,4 +1,3 @@
-#include "fixedGradientFvPatchFields.H"
 #include "fixedValueFvPatchFields.H"
 #include "linear.H"
 
@@ -6,7 +5,8 @@ template<class Type>
 Foam::tmp<Foam::GeometricField<Type, Foam::fvPatchField, Foam::volMesh>>
 Foam::flowRegion::toRegion
 (
-    const GeometricField<Type, fvPatchField, volMesh>& vf
+    const GeometricField<Type, fvPatchField, volMesh>& vf,
+    const word& gradientType
 ) const
 {
     typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
@@ -27,7 +27,7 @@ Foam::flowRegion::toRegion
         }
         else
         {
-            patchTypes[patchi] = fixedGradientFvPatchField<Type>::typeName;
+            patchTypes[patchi] = gradientType;
         }
     }
 
@@ -77,6 +77,13 @@ Foam::flowRegion::toRegion
           ? vf.boundaryField()[meshPatchi].snGrad()
           : tmp<Field<Type>>::New()
         );
+        if (gradient)
+        {
+            // The gradient is set: marked updated, so that evaluating does
+            // not ask a derived condition for one (fixedFluxPressure's
+            // comes from constrainPressure, later).
+            regionPatch.fvPatchField<Type>::updateCoeffs();
+        }
         forAll(regionPatch, i)
         {
             const label local = meshPatchFace(patchi, i);
