@@ -54,7 +54,7 @@ Foam::flowRegion::flowRegion(const fvMesh& mesh, const dictionary& dict)
             IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE
         ),
         mesh,
-        dimensionedScalar(dimless, -1)
+        dimensionedScalar("unbuilt", dimless, -1)
     ),
     builtAtTimeIndex_
     (
@@ -63,7 +63,7 @@ Foam::flowRegion::flowRegion(const fvMesh& mesh, const dictionary& dict)
             "flowRegionBuilt", mesh.time().timeName(), "uniform", mesh,
             IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE
         ),
-        dimensionedScalar(dimless, -1)
+        dimensionedScalar("unbuilt", dimless, -1)
     )
 {
     {
@@ -173,9 +173,9 @@ Foam::boolList Foam::flowRegion::grown(const boolList& moving) const
 }
 
 
-void Foam::flowRegion::build(const boolList& region)
+void Foam::flowRegion::build(const boolList& cells)
 {
-    inRegion_ = region;
+    inRegion_ = cells;
     forAll(inRegion_, celli)
     {
         regionCells_[celli] = inRegion_[celli];

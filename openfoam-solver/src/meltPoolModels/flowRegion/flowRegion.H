@@ -93,7 +93,7 @@ class flowRegion
     // The region of the moving cells grown by the margin.
     boolList grown(const boolList& moving) const;
 
-    void build(const boolList& region);
+    void build(const boolList& cells);
 
     // The subset's cells of the highest cell of every part of the region.
     labelList partReferences() const;
