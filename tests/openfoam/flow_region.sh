@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The pressure and the metal fraction solved on the flow region (fvSolution PIMPLE flowRegion,
+# The flow (metal fraction, momentum, pressure) solved on the flow region
+# (fvSolution PIMPLE flowRegion,
 # openfoam-solver/src/meltPoolModels/flowRegion) against the whole-mesh
 # solve, step by step, on 1 and 2 ranks. The melt of decomposed_melt.sh
 # (template_melt_case.sh) runs with the whole-mesh pressure to 0.4 ms (the

@@ -77,8 +77,8 @@ mesh.setFluxRequired(alpha1.name());
 const faceReconstruction reconstructFaces(mesh);
 
 // The cells where metal or gas can move, when fvSolution's PIMPLE has a
-// flowRegion entry: the pressure and the metal fraction are then solved on
-// them alone (flowRegion.H).
+// flowRegion entry: the flow (metal fraction, momentum, pressure) is then
+// solved on them alone (flowRegion.H, alphaEqnOnRegion.H, flowOnRegion.H).
 autoPtr<flowRegion> flowCells(flowRegion::New(mesh, pimple.dict()));
 
 surfaceScalarField alphaPhiUn

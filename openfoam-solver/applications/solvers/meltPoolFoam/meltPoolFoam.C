@@ -23,6 +23,8 @@ Description
     limits to interFoam's Courant limits and says which one set each step;
     selectStep.H skips the flow while no metal is liquid (thermal-only
     steps); stopWhenSolid.H ends the cooling once the metal is solid.
+    With fvSolution's PIMPLE flowRegion, alphaEqnOnRegion.H and
+    flowOnRegion.H solve the flow on the cells that can move (flowRegion.H).
 
 \*---------------------------------------------------------------------------*/
 

@@ -140,9 +140,9 @@ public:
     // mesh's is fixed (its values), elsewhere its face-normal gradient (a
     // zero-gradient condition's is zero, fixedFluxPressure's the one
     // constrainPressure set). On the region's walls (exposed and uncoupled
-    // faces) it is what the patch that takes them is: fixed at the mesh's
-    // face values (the velocity of the solid), or of zero gradient (the
-    // metal fraction, the pressure: no flux).
+    // faces) it is what the patch that takes them is: fixed at zero (the
+    // velocity of the solid at rest), or of zero gradient (the metal
+    // fraction, the pressure: no flux).
     // gradientType is the condition where the mesh's is not fixed (a
     // fixedGradient or one derived from it: fixedFluxPressure for p_rgh, so
     // that constrainPressure sets it).

@@ -1,5 +1,4 @@
 #include "fixedValueFvPatchFields.H"
-#include "linear.H"
 
 template<class Type>
 Foam::tmp<Foam::GeometricField<Type, Foam::fvPatchField, Foam::volMesh>>
@@ -44,24 +43,6 @@ Foam::flowRegion::toRegion
     fieldType& result = tresult.ref();
     result.primitiveFieldRef() = Field<Type>(vf.primitiveField(), subset_->cellMap());
 
-    // The values of the mesh's faces, for the region's walls where its
-    // condition is fixed (a wall's velocity: the solid's).
-    tmp<GeometricField<Type, fvsPatchField, surfaceMesh>> faceValues;
-    const auto meshFaceValue = [&](const label regionFacei) -> Type
-    {
-        if (!faceValues.valid())
-        {
-            faceValues = linearInterpolate(vf);
-        }
-        const label facei = subset_->faceMap()[regionFacei];
-        if (facei < mesh_.nInternalFaces())
-        {
-            return faceValues()[facei];
-        }
-        const label meshPatchi = mesh_.boundaryMesh().whichPatch(facei);
-        return faceValues().boundaryField()[meshPatchi][facei - mesh_.boundaryMesh()[meshPatchi].start()];
-    };
-
     forAll(region.boundary(), patchi)
     {
         const label meshPatchi = patchMap[patchi];
@@ -94,10 +75,7 @@ Foam::flowRegion::toRegion
             }
             else
             {
-                regionPatch[i] =
-                    local >= 0
-                  ? vf.boundaryField()[meshPatchi][local]
-                  : meshFaceValue(regionPatch.patch().start() + i);
+                regionPatch[i] = local >= 0 ? vf.boundaryField()[meshPatchi][local] : Zero;
             }
         }
     }
