@@ -7,7 +7,8 @@
 # turn-around after track 1: a liquid pool, gas moving over it, solid
 # powder and plate); from that state four runs go on for 30 us (about 15
 # steps): the whole-mesh pressure and the region, each on 1 rank and on 2
-# ranks (two x slabs cut through the pool). Checks at 0.43 ms:
+# ranks (two x slabs cut through the pool), the region rebuilt every 4
+# steps. Checks at 0.43 ms:
 # - region against whole mesh: the largest velocity difference within 1e-3
 #   of the largest speed, metal fraction within 1e-4, temperature within
 #   1e-4 of its largest value. What differs is the solid beyond the
@@ -40,6 +41,8 @@ foamDictionary -entry PIMPLE/flowRegion/margin -value start/system/fvSolution > 
     || { echo "the template's fvSolution has no PIMPLE/flowRegion/margin"; exit 1; }
 cp -r start wholeMesh
 foamDictionary -entry PIMPLE/flowRegion -remove wholeMesh/system/fvSolution > /dev/null
+# rebuilt every 4 steps here, so that the runs below rebuild it 3-4 times
+foamDictionary -entry PIMPLE/flowRegion/rebuildInterval -set 4 start/system/fvSolution > /dev/null
 foamDictionary wholeMesh/system/controlDict -entry endTime -set 4e-4 > /dev/null
 (cd wholeMesh && meltPoolFoam > log.warmUp 2>&1) || { tail -n 30 wholeMesh/log.warmUp; exit 1; }
 
@@ -63,7 +66,9 @@ for case in regionDecomposed wholeMeshDecomposed; do
     grep -q "^nProcs : 2" $case/log.meltPoolFoam || { echo "$case: the run was not on 2 ranks"; exit 1; }
 done
 for case in region regionDecomposed; do
-    grep -q "^Flow region at" $case/log.meltPoolFoam || { echo "$case: no flow region was built"; exit 1; }
+    builds=$(grep -c "^Flow region at" $case/log.meltPoolFoam || true)
+    [ "$builds" -ge 3 ] || { echo "$case: the flow region was built $builds times (3 or more expected)"; exit 1; }
+    echo "     $case: the flow region built $builds times"
 done
 for case in wholeMesh wholeMeshDecomposed; do
     grep -q "^Flow region at" $case/log.meltPoolFoam && { echo "$case built a flow region"; exit 1; }

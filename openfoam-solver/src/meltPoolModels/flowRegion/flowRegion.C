@@ -193,6 +193,8 @@ void Foam::flowRegion::build(const boolList& cells)
         inner_[celli] = inRegion_[celli] && !besideOutside[celli];
     }
 
+    // The reconstruction's fields live on the old region's mesh: gone first.
+    reconstruction_.clear();
     subset_.reset(new fvMeshSubset(mesh_));
     subset_->setCellSubset(bitSet(inRegion_), wallPatch_, true);
 
