@@ -30,7 +30,7 @@ Foam::label firstWallPatch(const Foam::fvMesh& mesh)
         << "flowRegion (fvSolution PIMPLE): the mesh of " << mesh.time().path()
         << " has no wall patch to take the region's exposed faces. Give the"
         << " mesh a wall (the studies' blockMeshDict has four), or remove"
-        << " flowRegion to solve the pressure on the whole mesh"
+        << " flowRegion to solve the flow on the whole mesh"
         << Foam::exit(Foam::FatalError);
     return -1;
 }
@@ -66,17 +66,6 @@ Foam::flowRegion::flowRegion(const fvMesh& mesh, const dictionary& dict)
         dimensionedScalar("unbuilt", dimless, -1)
     )
 {
-    {
-        IOobject written
-        (
-            "flowRegion", mesh.time().timeName(), mesh,
-            IOobject::MUST_READ, IOobject::NO_WRITE, false
-        );
-        if (written.typeHeaderOk<volScalarField>(true))
-        {
-            regionCells_ = volScalarField(written, mesh);
-        }
-    }
     if (margin_ < 1 || rebuildInterval_ < 1)
     {
         FatalIOErrorInFunction(dict)
