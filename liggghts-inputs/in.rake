@@ -538,17 +538,21 @@ if "${ninserted} < ${nrequired}" then &
 # tpour_max), then with it, the gate removed, until at rest again (at most
 # tsettle_max more: switched on, the cohesion pulls the contacts tighter;
 # seen at E 1e7: at rest after the first chunk). At rest: 99 % of the
-# particles slower than vtol, or the powder as a body: its centre of mass
-# moved slower than vtol since the last check. The last particles to stop
+# particles slower than vtol, or, without cohesion, the powder as a body:
+# its centre of mass moved slower than vtol since the last check. The
+# cohesive phase keeps the first criterion: ended by the second, one chunk
+# after the switch, with 174 and 1101 of 2400 particles still faster than
+# vtol, the study's first two seeds gave beds of coverage 0.190 and 0.073
+# (0.165-0.200 in five rakes that poured for 10 ms). The last particles to stop
 # are on the top of the heap, rolling without cohesion (seen: 50 of 1050
 # at up to 14 mm/s after 10 ms at E 1e7; the default study's layer 1, E
 # 1e9: 286 of 2400 at up to 48 mm/s at tpour_max 10 ms), which the
 # cohesion stops; meanwhile the heap itself only creeps (that layer, one
 # rank, the study's first seeds: its centre of mass sank 0.77, 0.45, 0.36,
 # 0.30 ... 0.09 um in the chunks from 4 to 10 ms, in all 3.2 um of its
-# 111 um; the centre of mass criterion ends the pour at 5.5 ms, the
-# cohesive phase one chunk later: 264,000 steps fewer; the beds before
-# and after: cases/raking/supply-convergence/README.md).
+# 111 um; the centre of mass criterion ends the pour at 5.5 and 6.5 ms
+# on the first two seeds; the beds before and after:
+# cases/raking/supply-convergence/README.md).
 # Switching: pair_style again makes a new pair style with a new contact
 # history (LIGGGHTS 3.8 builds the pair anew on every pair_style command;
 # model jkr keeps a contact's a_c from its first touch, so the history of
@@ -563,8 +567,8 @@ variable tpour_end equal ${tpour_max}
 variable pour_phase loop 2
 label pour
 if "$(c_movc) <= $(0.01*atoms)" then "jump SELF poured"
-if "${vcm} < ${vtol}" then "jump SELF poured"
-if "${tsim} >= ${tpour_end}" then "print 'WARNING: in.rake: pour phase ${pour_phase} (1 without, 2 with cohesion): at its time limit before it was at rest (99 % of the particles or its centre of mass slower than vtol)'" "jump SELF poured"
+if "${pour_phase} == 1 && ${vcm} < ${vtol}" then "jump SELF poured"
+if "${tsim} >= ${tpour_end}" then "print 'WARNING: in.rake: pour phase ${pour_phase} (1 without, 2 with cohesion): at its time limit before it was at rest (99 % of the particles slower than vtol, or in phase 1 its centre of mass)'" "jump SELF poured"
 variable tc0 equal $(time)
 variable xc0 equal $(v_xc)
 variable yc0 equal $(v_yc)
@@ -580,7 +584,6 @@ if "${pour_phase} == 1" then &
     "unfix gate" &
     "fix walls all wall/gran model ${normal} tangential history cohesion ${cohesion} rolling_friction cdt mesh n_meshes 5 meshes supply step runin floor blade ${contact_setting} ${contact_value}" &
     "variable tpour_end equal $(time+v_tsettle_max)" &
-    "variable tc0 equal $(time)" "variable xc0 equal $(v_xc)" "variable yc0 equal $(v_yc)" "variable zc0 equal $(v_zc)" &
     "run ${nchunk}"
 next pour_phase
 jump SELF pour
