@@ -318,9 +318,7 @@ variable tsettle_max index 10.0e-3     # [s] after the blade stopped
 variable tchunk     index 0.5e-3       # [s] check interval of the loops
 variable vtol       index 1.0e-3       # [m/s] "at rest": max speed below
                                        # (1 mm/s: 1/150 of the blade speed,
-                                       # a displacement < 0.5 um per chunk),
-                                       # of a particle or of the powder's
-                                       # centre of mass (the pour, below)
+                                       # a displacement < 0.5 um per chunk)
 variable thermo_every index 2000       # steps
 
 # ------------------------------------------------------- derived quantities
@@ -506,12 +504,6 @@ variable tsim  equal time
 
 variable moving atom v_speed>${vtol}
 compute movc    all reduce sum v_moving
-# the powder's centre of mass and its mean speed since the last check of
-# the pour's loop (at time tc0, where it was at xc0 yc0 zc0)
-variable xc    equal xcm(all,x)
-variable yc    equal xcm(all,y)
-variable zc    equal xcm(all,z)
-variable vcm   equal sqrt((v_xc-v_xc0)^2+(v_yc-v_yc0)^2+(v_zc-v_zc0)^2)/(time-v_tc0)
 thermo_style custom step v_tsim atoms ke c_vmaxc c_zbotc c_ztopc c_vsupc c_movc
 thermo_modify lost ignore norm no
 thermo ${thermo_every}
@@ -538,46 +530,25 @@ if "${ninserted} < ${nrequired}" then &
 # tpour_max), then with it, the gate removed, until at rest again (at most
 # tsettle_max more: switched on, the cohesion pulls the contacts tighter;
 # seen at E 1e7: at rest after the first chunk). At rest: 99 % of the
-# particles slower than vtol, or, without cohesion, the powder as a body:
-# its centre of mass moved slower than vtol since the last check. The
-# cohesive phase keeps the first criterion: ended by the second, one chunk
-# after the switch, with 174 and 1101 of 2400 particles still faster than
-# vtol, the study's first two seeds gave beds of coverage 0.190 and 0.073
-# (0.165-0.200 in five rakes that poured for 10 ms). The last particles to stop
-# are on the top of the heap, rolling without cohesion (seen: 50 of 1050
-# at up to 14 mm/s after 10 ms at E 1e7; the default study's layer 1, E
-# 1e9: 286 of 2400 at up to 48 mm/s at tpour_max 10 ms), which the
-# cohesion stops; meanwhile the heap itself only creeps (that layer, one
-# rank, the study's first seeds: its centre of mass sank 0.77, 0.45, 0.36,
-# 0.30 ... 0.09 um in the chunks from 4 to 10 ms, in all 3.2 um of its
-# 111 um; the centre of mass criterion ends the pour at 5.5 and 6.5 ms
-# on the first two seeds; the beds before and after:
-# cases/raking/supply-convergence/README.md).
+# particles slower than vtol; the last ones are a few on the top of the
+# heap, rolling without cohesion (seen: 50 of 1050 at up to 14 mm/s after
+# 10 ms at E 1e7), which the cohesion stops.
 # Switching: pair_style again makes a new pair style with a new contact
 # history (LIGGGHTS 3.8 builds the pair anew on every pair_style command;
 # model jkr keeps a contact's a_c from its first touch, so the history of
 # the Hertz contacts must not carry over); the walls likewise, without the
 # gate.
-variable tc0 equal $(time)
-variable xc0 equal $(v_xc)
-variable yc0 equal $(v_yc)
-variable zc0 equal $(v_zc)
 run ${npour}
 variable tpour_end equal ${tpour_max}
 variable pour_phase loop 2
 label pour
 if "$(c_movc) <= $(0.01*atoms)" then "jump SELF poured"
-if "${pour_phase} == 1 && ${vcm} < ${vtol}" then "jump SELF poured"
-if "${tsim} >= ${tpour_end}" then "print 'WARNING: in.rake: pour phase ${pour_phase} (1 without, 2 with cohesion): at its time limit before it was at rest (99 % of the particles slower than vtol, or in phase 1 its centre of mass)'" "jump SELF poured"
-variable tc0 equal $(time)
-variable xc0 equal $(v_xc)
-variable yc0 equal $(v_yc)
-variable zc0 equal $(v_zc)
+if "${tsim} >= ${tpour_end}" then "print 'WARNING: in.rake: pour phase ${pour_phase} (1 without, 2 with cohesion): at its time limit before 99 % of the particles were slower than vtol'" "jump SELF poured"
 run ${nchunk}
 jump SELF pour
 label poured
 if "${pour_phase} == 1" then &
-    "print 'POURED: without cohesion, t = $(time) s, $(c_movc) of $(atoms) particles faster than vtol, max speed $(c_vmaxc) m/s, centre of mass at ${vcm} m/s'" &
+    "print 'POURED: without cohesion, t = $(time) s, $(c_movc) of $(atoms) particles faster than vtol, max speed $(c_vmaxc) m/s'" &
     "pair_style gran model ${normal} tangential history cohesion ${cohesion} rolling_friction cdt ${contact_setting} ${contact_value}" &
     "pair_coeff * *" &
     "unfix walls" &
