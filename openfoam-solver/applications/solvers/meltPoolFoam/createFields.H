@@ -90,6 +90,26 @@ surfaceScalarField alphaPhiUn
 
 #include "createFvOptions.H"
 
+// What the flow region's equations (flowOnRegion.H) do not take: options
+// acting on the whole mesh's fields, a stress other than the laminar one.
+if (flowCells.valid())
+{
+    if (fvOptions.PtrList<fv::option>::size())
+    {
+        FatalErrorInFunction
+            << "flowRegion (fvSolution PIMPLE) with fvOptions: the options act"
+            << " on the whole mesh's fields; remove the options or flowRegion"
+            << exit(FatalError);
+    }
+    if (turbulence->type() != "Stokes")
+    {
+        FatalErrorInFunction
+            << "flowRegion (fvSolution PIMPLE) with the momentum transport "
+            << turbulence->type() << ": the region's viscous stress is the"
+            << " laminar one (Stokes); use simulationType laminar, or remove"
+            << " flowRegion" << exit(FatalError);
+    }
+}
 
 // Thermal physics: properties from the phases' sub-dictionaries of
 // transportProperties, so that one material file holds all of a material.

@@ -4,22 +4,6 @@
 // (the solid at rest) and the pressure stays. The surface forces are the
 // whole mesh's (their curvature needs the lattice), taken onto the region.
 {
-    if (fvOptions.PtrList<fv::option>::size())
-    {
-        FatalErrorInFunction
-            << "flowRegion (fvSolution PIMPLE) with fvOptions: the options act"
-            << " on the whole mesh's fields; remove the options or flowRegion"
-            << exit(FatalError);
-    }
-    if (turbulence->type() != "Stokes")
-    {
-        FatalErrorInFunction
-            << "flowRegion (fvSolution PIMPLE) with the momentum transport "
-            << turbulence->type() << ": the region's viscous stress is the"
-            << " laminar one (Stokes); use simulationType laminar, or remove"
-            << " flowRegion" << exit(FatalError);
-    }
-
     const volVectorField regionTangentialForce(flowCells->toRegion(metalSurfaceForces.tangentialForce()));
     const surfaceScalarField regionNormalFaceForce(flowCells->toRegion(metalSurfaceForces.faceForce()));
     const volScalarField regionNuEff(flowCells->toRegion(turbulence->nuEff()()));

@@ -142,7 +142,9 @@ public:
     // constrainPressure set). On the region's walls (exposed and uncoupled
     // faces) it is what the patch that takes them is: fixed at zero (the
     // velocity of the solid at rest), or of zero gradient (the metal
-    // fraction, the pressure: no flux).
+    // fraction, the pressure: no flux). (fvMeshSubset::interpolate leaves
+    // the exposed faces to each condition's mapper, with no mesh face of
+    // that patch to map from.)
     // gradientType is the condition where the mesh's is not fixed (a
     // fixedGradient or one derived from it: fixedFluxPressure for p_rgh, so
     // that constrainPressure sets it).
